@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -38,6 +39,8 @@ struct OutputMarks {
   long frames = 0;
   long flow_csv_bytes = 0;
   long particles_csv_bytes = 0;
+  long bed_csv_bytes = 0;  // bed layouts only
+  long bed_profile_csv_bytes = 0;
   int video_segment = 0;  // a resumed run writes <scene>.part<N+1>.mp4
   double wall_time_s = 0;
   double checkpoint_every_s = 0;
@@ -46,6 +49,8 @@ struct OutputMarks {
     return nlohmann::json{{"frames", frames},
                           {"flow_csv_bytes", flow_csv_bytes},
                           {"particles_csv_bytes", particles_csv_bytes},
+                          {"bed_csv_bytes", bed_csv_bytes},
+                          {"bed_profile_csv_bytes", bed_profile_csv_bytes},
                           {"video_segment", video_segment},
                           {"wall_time_s", wall_time_s},
                           {"checkpoint_every_s", checkpoint_every_s}}
@@ -57,6 +62,8 @@ struct OutputMarks {
     m.frames = j.at("frames");
     m.flow_csv_bytes = j.at("flow_csv_bytes");
     m.particles_csv_bytes = j.at("particles_csv_bytes");
+    m.bed_csv_bytes = j.value("bed_csv_bytes", 0L);
+    m.bed_profile_csv_bytes = j.value("bed_profile_csv_bytes", 0L);
     m.video_segment = j.at("video_segment");
     m.wall_time_s = j.at("wall_time_s");
     m.checkpoint_every_s = j.at("checkpoint_every_s");
@@ -71,6 +78,8 @@ class RunOutputs {
       : flow_(out_dir + "/flow.csv", resumed != nullptr),
         particles_(out_dir + "/particles.csv", resumed != nullptr),
         adapter_(scene.name) {
+    if (scene.simulation.particles.layout == sim::ParticleLayout::kBed)
+      bed_.emplace(out_dir, resumed != nullptr);
     const OutputSettings& o = scene.output;
     if (o.png_frames || o.video || o.vtk) {
       render::RecorderOutputs files{o.png_frames, o.video, o.vtk, 0, ""};
@@ -85,8 +94,10 @@ class RunOutputs {
 
   void record(sim::Simulation& simulation) {
     simulation.sample_particles();
-    flow_.record(simulation.sample());
+    const sim::FlowSample flow = simulation.sample();
+    flow_.record(flow);
     particles_.record(simulation);
+    if (bed_) bed_->record(simulation, flow);
     if (recorder_) recorder_->record(adapter_.frame(simulation));
   }
 
@@ -95,13 +106,22 @@ class RunOutputs {
   }
   long frames() const { return recorder_ ? recorder_->frames_recorded() : 0; }
   const sim::FlowSample& last_flow() const { return flow_.last(); }
+  const std::optional<BedRecorder>& bed() const { return bed_; }
   OutputMarks marks(double wall_time_s, double checkpoint_every_s) const {
-    return {frames(), flow_.bytes(), particles_.bytes(), segment_, wall_time_s, checkpoint_every_s};
+    return {frames(),
+            flow_.bytes(),
+            particles_.bytes(),
+            bed_ ? bed_->bed_bytes() : 0,
+            bed_ ? bed_->profile_bytes() : 0,
+            segment_,
+            wall_time_s,
+            checkpoint_every_s};
   }
 
  private:
   FlowRecorder flow_;
   ParticleRecorder particles_;
+  std::optional<BedRecorder> bed_;
   FrameAdapter adapter_;
   std::unique_ptr<FilmRecorder> recorder_;
   int segment_ = 0;
@@ -180,6 +200,10 @@ int run_command(const RunRequest& request) {
       resumed = OutputMarks::from_blob(meta.application);
       truncate_csv(out_dir + "/flow.csv", resumed.flow_csv_bytes);
       truncate_csv(out_dir + "/particles.csv", resumed.particles_csv_bytes);
+      if (scene.simulation.particles.layout == sim::ParticleLayout::kBed) {
+        truncate_csv(out_dir + "/bed.csv", resumed.bed_csv_bytes);
+        truncate_csv(out_dir + "/bed_profile.csv", resumed.bed_profile_csv_bytes);
+      }
     } else {
       write_file_atomically((fs::path(out_dir) / kSceneEchoFile).string(),
                             scene_to_json(scene).dump(2) + "\n");
@@ -267,7 +291,8 @@ int run_command(const RunRequest& request) {
   }
   if (status == RunStatus::kCompleted) fs::remove(checkpoint_path, ec);
 
-  const nlohmann::json summary = run_summary(scene, *simulation, wall(), status, error, last, frames);
+  nlohmann::json summary = run_summary(scene, *simulation, wall(), status, error, last, frames);
+  if (outputs && outputs->bed()) summary["bed"] = outputs->bed()->summary(*simulation);
   try {
     write_file_atomically(out_dir + "/summary.json", summary.dump(2) + "\n");
   } catch (const std::exception& e) {

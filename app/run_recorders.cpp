@@ -3,6 +3,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
+#include "app/csv_table.hpp"
+#include "engine/diag/bed_structure.hpp"
+#include "engine/diag/bed_transport.hpp"
+
 namespace pf::app {
 
 FlowRecorder::FlowRecorder(const std::string& path, bool append)
@@ -42,6 +48,107 @@ void ParticleRecorder::record(const sim::Simulation& simulation) {
                    fmt::format("{:.9g}", fy), fmt::format("{:.9g}", diag::SaltationTracker::lift_m(d)),
                    k < salt.size() && salt[k].saltated ? "1" : "0"});
   }
+}
+
+namespace {
+
+const std::vector<std::string> kBedColumns = {
+    "time_s",           "transport_beads_s", "transport_kg_s", "transport_m2_s",
+    "saltating_fraction", "surface_height_m", "porosity",       "mean_vx_m_s",
+    "pressure_gradient_Pa_m", "bed_shear_Pa", "shields_number"};
+
+double median_diameter_m(std::span<const dem::Disk> disks) {
+  std::vector<double> d;
+  d.reserve(disks.size());
+  for (const dem::Disk& disk : disks) d.push_back(2.0 * disk.radius_m);
+  if (d.empty()) return 0.0;
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
+double largest_diameter_m(std::span<const dem::Disk> disks) {
+  double largest = 0.0;
+  for (const dem::Disk& disk : disks) largest = std::max(largest, 2.0 * disk.radius_m);
+  return largest;
+}
+
+// Layers of a quarter of the smallest bead resolve the bed's surface (bed_structure.hpp).
+double structure_layer_m(std::span<const dem::Disk> disks) {
+  double smallest = 1e300;
+  for (const dem::Disk& disk : disks) smallest = std::min(smallest, 2.0 * disk.radius_m);
+  return 0.25 * smallest;
+}
+
+}  // namespace
+
+BedRecorder::BedRecorder(const std::string& directory, bool append)
+    : bed_(directory + "/bed.csv", kBedColumns, append),
+      profile_(directory + "/bed_profile.csv",
+               {"time_s", "bottom_m", "top_m", "beads", "mean_vx_m_s"}, append) {
+  if (append) rows_ = read_csv_table(directory + "/bed.csv").rows;
+}
+
+void BedRecorder::record(const sim::Simulation& simulation, const sim::FlowSample& flow) {
+  const dem::DemSystem* dem = simulation.particles();
+  if (!dem) return;
+  const auto disks = dem->disks();
+  const dem::Domain& domain = dem->parameters().domain;
+  const diag::BedStructure structure =
+      diag::bed_structure(disks, domain.length_m, domain.height_m, structure_layer_m(disks));
+  const diag::TransportRate rate = diag::transport_rate(disks, domain.length_m);
+  double mean_vx = 0.0;
+  for (const dem::Disk& d : disks) mean_vx += d.velocity_m_s.x() / static_cast<double>(disks.size());
+  const double tau_b = diag::bed_shear_Pa(flow.pressure_gradient_Pa_m, domain.height_m,
+                                          structure.surface_height_m, flow.top_wall_shear_Pa);
+  const sim::SimulationConfig& c = simulation.config();
+  const double g = std::hypot(c.gravity_m_s2[0], c.gravity_m_s2[1]);
+  const double shields = diag::shields_number(tau_b, c.particles.density_kg_m3,
+                                              c.fluid.density_kg_m3, g, median_diameter_m(disks));
+  std::vector<double> row = {simulation.time_s(),
+                             rate.beads_per_s,
+                             rate.kg_per_s,
+                             rate.area_m2_s,
+                             diag::saltating_fraction(*dem, structure.surface_height_m),
+                             structure.surface_height_m,
+                             structure.porosity,
+                             mean_vx,
+                             flow.pressure_gradient_Pa_m,
+                             tau_b,
+                             shields};
+  bed_.row(row);
+  rows_.push_back(std::move(row));
+  for (const diag::VelocityLayer& layer :
+       diag::bed_velocity_profile(disks, domain.height_m, 0.5 * largest_diameter_m(disks)))
+    profile_.row({simulation.time_s(), layer.bottom_m, layer.top_m,
+                  static_cast<double>(layer.disks), layer.mean_vx_m_s});
+}
+
+nlohmann::json BedRecorder::summary(const sim::Simulation& simulation) const {
+  nlohmann::json j;
+  const dem::DemSystem* dem = simulation.particles();
+  if (dem) {
+    j["beads"] = dem->disks().size();
+    j["median_diameter_m"] = median_diameter_m(dem->disks());
+  }
+  if (const auto& settling = simulation.bed_settling()) {
+    j["settling"] = {{"time_s", settling->settling_time_s},
+                     {"max_speed_m_s", settling->max_speed_m_s},
+                     {"at_rest", settling->at_rest}};
+  }
+  if (!rows_.empty()) {
+    const std::vector<double>& first = rows_.front();
+    j["initial"] = {{"surface_height_m", first[5]}, {"porosity", first[6]}};
+  }
+  const std::size_t from = rows_.size() / 2;
+  nlohmann::json means;
+  for (std::size_t column = 1; column < kBedColumns.size(); ++column) {
+    double sum = 0.0;
+    for (std::size_t k = from; k < rows_.size(); ++k) sum += rows_[k][column];
+    const std::size_t n = rows_.size() - from;
+    means[kBedColumns[column]] = n > 0 ? sum / static_cast<double>(n) : 0.0;
+  }
+  j["second_half_means"] = means;
+  return j;
 }
 
 }  // namespace pf::app

@@ -1,7 +1,8 @@
 // The CSV recorders of a run: flow.csv and particles.csv, one row (or one row
-// per particle) each output interval.
+// per particle) each output interval, and for a bed layout bed.csv and bed_profile.csv.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "app/csv_writer.hpp"
@@ -30,6 +31,28 @@ class ParticleRecorder {
 
  private:
   CsvWriter csv_;
+};
+
+// bed.csv: time_s, transport_beads_s, transport_kg_s, transport_m2_s, saltating_fraction,
+// surface_height_m, porosity, mean_vx_m_s, pressure_gradient_Pa_m, bed_shear_Pa, shields_number;
+// bed_profile.csv: time_s, bottom_m, top_m, beads, mean_vx_m_s (the bead velocity in layers of
+// half the largest diameter, empty layers left out).
+class BedRecorder {
+ public:
+  // A resumed run reads back the rows it keeps (after the files were cut back to the
+  // checkpoint), so that the summary averages the whole run.
+  BedRecorder(const std::string& directory, bool append);
+  void record(const sim::Simulation& simulation, const sim::FlowSample& flow);
+  long bed_bytes() const { return bed_.bytes(); }
+  long profile_bytes() const { return profile_.bytes(); }
+  // Means over the second half of the rows (the first half is the bed's start-up), and the
+  // bed as the flow found it.
+  nlohmann::json summary(const sim::Simulation& simulation) const;
+
+ private:
+  CsvWriter bed_;
+  CsvWriter profile_;
+  std::vector<std::vector<double>> rows_;
 };
 
 }  // namespace pf::app

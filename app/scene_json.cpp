@@ -14,6 +14,31 @@ const char* drive_name(lbm::DriveMode m) {
     default: return "none";
   }
 }
+const char* layout_name(sim::ParticleLayout layout) {
+  switch (layout) {
+    case sim::ParticleLayout::kBedRow: return "bed_row";
+    case sim::ParticleLayout::kExplicit: return "list";
+    case sim::ParticleLayout::kBed: return "bed";
+  }
+  return "bed_row";
+}
+// Only the keys that were set: an unset height or fraction stays unset when read back.
+nlohmann::json bed_json(const sim::ParticlesConfig& p) {
+  const dem::BedDeposit& b = p.bed;
+  nlohmann::json j = {
+      {"size_distribution",
+       b.sizes.distribution == dem::SizeDistribution::kUniform ? "uniform" : "log_normal"},
+      {"min_diameter_m", b.sizes.min_diameter_m},
+      {"max_diameter_m", b.sizes.max_diameter_m},
+      {"median_diameter_m", b.sizes.median_diameter_m},
+      {"geometric_std", b.sizes.geometric_std},
+      {"seed", b.seed},
+      {"rest_speed_m_s", p.settling.rest_speed_m_s},
+      {"settle_max_s", p.settling.max_time_s}};
+  if (b.bed_height_m) j["bed_height_m"] = *b.bed_height_m;
+  if (b.solid_fraction) j["solid_fraction"] = *b.solid_fraction;
+  return j;
+}
 }  // namespace
 
 nlohmann::json scene_to_json(const Scene& s) {
@@ -52,7 +77,8 @@ nlohmann::json scene_to_json(const Scene& s) {
   j["particles"] = {{"count", p.count},
                     {"diameter_m", p.diameter_m},
                     {"density_kg_m3", p.density_kg_m3},
-                    {"layout", p.layout == sim::ParticleLayout::kBedRow ? "bed_row" : "list"},
+                    {"layout", layout_name(p.layout)},
+                    {"bed", bed_json(p)},
                     {"gap_radii", p.gap_radii},
                     {"first_x_m", p.first_x_m},
                     {"disks", disks},

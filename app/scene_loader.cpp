@@ -138,6 +138,33 @@ void read_disk_list(MapReader& r, std::vector<sim::DiskSpec>& disks) {
   }
 }
 
+void read_bed(MapReader r, sim::ParticlesConfig& p) {
+  dem::BedDeposit& b = p.bed;
+  if (r.has("bed_height_m")) b.bed_height_m = r.number("bed_height_m", 0.0, positive("m"));
+  if (r.has("solid_fraction"))
+    b.solid_fraction = r.number("solid_fraction", 0.0, {0.0, 0.9, true, "of the pipe's area"});
+  dem::BedSizes& s = b.sizes;
+  s.distribution = static_cast<dem::SizeDistribution>(
+      r.choice("size_distribution", {"uniform", "log_normal"}, static_cast<int>(s.distribution)));
+  s.min_diameter_m = r.number("min_diameter_m", s.min_diameter_m, positive("m"));
+  s.max_diameter_m = r.number("max_diameter_m", s.max_diameter_m, positive("m"));
+  s.median_diameter_m = r.number("median_diameter_m", s.median_diameter_m, positive("m"));
+  s.geometric_std = r.number("geometric_std", s.geometric_std, {1.0, 10.0, true, ""});
+  b.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<long>(b.seed), 0, 1L << 62));
+  dem::SettlingOptions& settle = p.settling;
+  settle.rest_speed_m_s = r.number("rest_speed_m_s", settle.rest_speed_m_s, positive("m/s"));
+  settle.max_time_s = r.number("settle_max_s", settle.max_time_s, positive("s"));
+  if (s.max_diameter_m < s.min_diameter_m)
+    r.problem("max_diameter_m", fmt::format("max_diameter_m = {} is below min_diameter_m = {}",
+                                            s.max_diameter_m, s.min_diameter_m));
+  if (s.distribution == dem::SizeDistribution::kLogNormal &&
+      (s.median_diameter_m < s.min_diameter_m || s.median_diameter_m > s.max_diameter_m))
+    r.problem("median_diameter_m", fmt::format("median_diameter_m = {} lies outside "
+                                               "[min_diameter_m, max_diameter_m] = [{}, {}]",
+                                               s.median_diameter_m, s.min_diameter_m,
+                                               s.max_diameter_m));
+}
+
 // No solid is denser than osmium (22 590 kg/m^3).
 constexpr double kMaxSaneDensity_kg_m3 = 25000;
 
@@ -147,12 +174,17 @@ void read_particles(MapReader r, sim::ParticlesConfig& p) {
   p.density_kg_m3 = r.number("density_kg_m3", p.density_kg_m3,
                              {0.0, kMaxSaneDensity_kg_m3, true, "kg/m^3, below osmium's 22 590"});
   p.layout = static_cast<sim::ParticleLayout>(
-      r.choice("layout", {"bed_row", "list"}, static_cast<int>(p.layout)));
+      r.choice("layout", {"bed_row", "list", "bed"}, static_cast<int>(p.layout)));
   p.gap_radii = r.number("gap_radii", p.gap_radii, non_negative("radii"));
   p.first_x_m = r.number("first_x_m", p.first_x_m, non_negative("m"));
   read_disk_list(r, p.disks);
   if (p.layout == sim::ParticleLayout::kExplicit && p.disks.empty())
     r.problem("layout", "layout list needs particles.disks: a list of {x_m, y_m, diameter_m}");
+  read_bed(r.section("bed"), p);
+  if (p.layout == sim::ParticleLayout::kBed && p.count == 0 && !p.bed.bed_height_m &&
+      !p.bed.solid_fraction)
+    r.problem("layout", "layout bed needs particles.count, particles.bed.bed_height_m or "
+                        "particles.bed.solid_fraction");
   p.fixed = r.boolean("fixed", p.fixed);
   p.time_step_fraction =
       r.number("time_step_fraction", p.time_step_fraction, {0.0, 0.3, true, "of the contact period"});
@@ -207,19 +239,26 @@ void read_output(MapReader r, OutputSettings& o) {
 void check_particles(MapReader& root, const Scene& s) {
   const sim::SimulationConfig& c = s.simulation;
   const sim::ParticlesConfig& p = c.particles;
-  const bool any = p.layout == sim::ParticleLayout::kExplicit ? !p.disks.empty() : p.count > 0;
+  const bool any = p.layout == sim::ParticleLayout::kExplicit ? !p.disks.empty()
+                   : p.layout == sim::ParticleLayout::kBed
+                       ? p.count > 0 || p.bed.bed_height_m || p.bed.solid_fraction
+                       : p.count > 0;
   if (!any) return;
-  double largest = p.layout == sim::ParticleLayout::kBedRow ? p.diameter_m : 0.0;
+  double largest = p.layout == sim::ParticleLayout::kBedRow ? p.diameter_m
+                   : p.layout == sim::ParticleLayout::kBed  ? p.bed.sizes.max_diameter_m
+                                                            : 0.0;
   for (const sim::DiskSpec& d : p.disks) largest = std::max(largest, d.diameter_m);
   if (largest >= c.pipe.diameter_m) {
     root.problem("particles", fmt::format("a particle of diameter {} m does not fit in the pipe of "
                                           "diameter {} m", largest, c.pipe.diameter_m));
     return;
   }
-  if (largest < 2 * c.lattice.dx_m)
+  const double smallest =
+      p.layout == sim::ParticleLayout::kBed ? p.bed.sizes.min_diameter_m : largest;
+  if (smallest < 2 * c.lattice.dx_m)
     root.problem("particles", fmt::format("particles of diameter {} m span under two lattice cells "
                                           "(dx = {} m): the fluid cannot resolve them",
-                                          largest, c.lattice.dx_m));
+                                          smallest, c.lattice.dx_m));
   for (const std::string& message : sim::validate_particles(c)) root.problem("particles", message);
 }
 

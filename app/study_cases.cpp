@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "app/case_runner.hpp"
+#include "app/csv_table.hpp"
 #include "app/json_file.hpp"
 
 namespace pf::app {
@@ -87,18 +88,12 @@ CaseResult StudyCases::result(const CaseKey& key) const {
   for (const auto& p : s["particles"])
     if (p["id"] == 1) r.particle_1_saltated = p.value("saltated", false);
   // particles.csv: time_s,id,...,vx_m_s,...: average v_x over ids per time.
-  std::ifstream csv(fs::path(r.folder) / "particles.csv");
-  std::string line;
-  std::getline(csv, line);
+  const CsvTable particles = read_csv_table((fs::path(r.folder) / "particles.csv").string());
   std::map<double, std::pair<double, int>> by_time;
-  while (std::getline(csv, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    std::vector<std::string> cells;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  for (const std::vector<double>& cells : particles.rows) {
     if (cells.size() < 5) continue;
-    auto& [sum, n] = by_time[std::stod(cells[0])];
-    sum += std::stod(cells[4]);
+    auto& [sum, n] = by_time[cells[0]];
+    sum += cells[4];
     ++n;
   }
   for (const auto& [t, sum_n] : by_time) {

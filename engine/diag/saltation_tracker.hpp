@@ -23,6 +23,11 @@ class SaltationTracker {
  public:
   explicit SaltationTracker(double threshold_diameters = 0.1);
 
+  // A bed's beads saltate when they rise above its surface, not the bottom wall: the lowest
+  // point must rise more than the threshold above this height (0: the bottom wall).
+  void set_base_height(double base_height_m) { base_height_m_ = base_height_m; }
+  double base_height_m() const { return base_height_m_; }
+
   void update(std::span<const dem::Disk> disks, double time_s);
 
   static double lift_m(const dem::Disk& d) { return d.position_m.y() - d.radius_m; }
@@ -34,6 +39,7 @@ class SaltationTracker {
 
  private:
   double threshold_diameters_;
+  double base_height_m_ = 0.0;
   std::vector<SaltationRecord> records_;
   int count_ = 0;
 };

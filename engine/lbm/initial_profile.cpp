@@ -10,9 +10,11 @@ namespace pf::lbm {
 double power_law_bulk_ratio(double exponent) { return exponent / (exponent + 1.0); }
 
 double power_law_velocity(const PowerLawProfile& profile, int ny, int j) {
-  const double radius = 0.5 * ny;
-  const double y = j + 0.5;
-  const double wall_distance = std::min(y, ny - y);
+  if (j < profile.floor_rows) return 0.0;
+  const int rows = ny - profile.floor_rows;
+  const double radius = 0.5 * rows;
+  const double y = j - profile.floor_rows + 0.5;
+  const double wall_distance = std::min(y, rows - y);
   return profile.centreline_velocity * std::pow(wall_distance / radius, 1.0 / profile.exponent);
 }
 
@@ -29,7 +31,7 @@ void power_law_fields(const PowerLawProfile& profile, int nx, int ny, Macroscopi
     for (int i = 0; i < nx; ++i) {
       const std::size_t c = static_cast<std::size_t>(j) * nx + i;
       fields.ux[c] = u;
-      if (amplitude > 0) {
+      if (amplitude > 0 && j >= profile.floor_rows) {
         fields.ux[c] += noise(rng);
         fields.uy[c] = noise(rng);
       }

@@ -7,6 +7,7 @@
 
 #include "engine/dem/dem_validation.hpp"
 #include "engine/dem/placement.hpp"
+#include "engine/diag/bed_structure.hpp"
 #include "engine/lbm/initial_profile.hpp"
 #include "engine/lbm/numerical_blowup.hpp"
 
@@ -63,11 +64,27 @@ dem::BedRow bed_row(const SimulationConfig& config) {
 }
 }  // namespace
 
+dem::BedDeposit bed_deposit(const SimulationConfig& config) {
+  dem::BedDeposit bed = config.particles.bed;
+  bed.count = config.particles.count;
+  bed.density_kg_m3 = config.particles.density_kg_m3;
+  bed.thickness_m = config.lattice.thickness_m;
+  return bed;
+}
+
+bool has_bed_amount(const ParticlesConfig& p) {
+  return p.count > 0 || p.bed.bed_height_m || p.bed.solid_fraction;
+}
+
 std::vector<dem::Disk> initial_disks(const SimulationConfig& config) {
   const ParticlesConfig& p = config.particles;
   if (p.layout == ParticleLayout::kBedRow) {
     if (p.count == 0) return {};
     return dem::place_row_on_bottom(bed_row(config));
+  }
+  if (p.layout == ParticleLayout::kBed) {
+    if (!has_bed_amount(p)) return {};
+    return dem::deposit_bed(bed_deposit(config), dem_parameters(config).domain);
   }
   const double thickness = config.lattice.thickness_m;
   std::vector<dem::Disk> disks;
@@ -136,8 +153,24 @@ Simulation::Simulation(const SimulationConfig& config)
   profile.exponent = init.exponent;
   profile.perturbation = init.perturbation;
   profile.seed = init.seed;
+  std::vector<dem::Disk> disks = initial_disks(config);
+  if (config.particles.layout == ParticleLayout::kBed && !disks.empty()) {
+    // The flow starts over the bed, with the water in its pores at rest: a bed is not a
+    // swarm that the power law flows through.
+    const double layer_m = 0.25 * config.particles.bed.sizes.min_diameter_m;
+    const diag::BedStructure bed = diag::bed_structure(
+        disks, dem_parameters(config).domain.length_m, units_.length_to_si(fluid_.ny()), layer_m);
+    profile.floor_rows = std::min(fluid_.ny() - 4, lattice_cells(bed.surface_height_m,
+                                                                 config.lattice.dx_m));
+    saltation_.set_base_height(bed.surface_height_m);
+  }
   const double v = units_.velocity_to_lattice(init.velocity_m_s);
-  profile.centreline_velocity = init.velocity_is_bulk ? v / lbm::power_law_bulk_ratio(init.exponent) : v;
+  // A bulk velocity is the mean over the whole pipe, pores included (what a flowmeter and the
+  // pump's controller see), so the free section above a bed carries all of it.
+  const double free_share =
+      static_cast<double>(fluid_.ny() - profile.floor_rows) / static_cast<double>(fluid_.ny());
+  profile.centreline_velocity =
+      init.velocity_is_bulk ? v / (lbm::power_law_bulk_ratio(init.exponent) * free_share) : v;
   lbm::power_law_fields(profile, fluid_.nx(), fluid_.ny(), macroscopic_);
 
   if (closed_box()) {
@@ -149,11 +182,21 @@ Simulation::Simulation(const SimulationConfig& config)
     imb_.set_static_solid(end_wall);
     imb_.map(bodies_, fluid_);  // the walls alone; a run with particles maps them each step
   }
-  std::vector<dem::Disk> disks = initial_disks(config);
   if (!disks.empty()) {
     if (const auto problems = validate_particles(config); !problems.empty())
       throw std::invalid_argument(problems.front());
-    dem_.emplace(dem_parameters(config), std::move(disks));
+    if (config.particles.layout == ParticleLayout::kBed) {
+      // Deposited, then settled under buoyant weight before the flow starts; the run starts
+      // from the settled contacts and springs exactly.
+      dem::SettledBed settled =
+          dem::settle_bed(dem_parameters(config), std::move(disks), config.particles.settling);
+      bed_settling_ = BedSettlingReport{settled.settling_time_s, settled.max_speed_m_s,
+                                        settled.at_rest};
+      dem_.emplace(dem::DemSystem::restore(dem_parameters(config), std::move(settled.disks),
+                                           std::move(settled.history), 0.0));
+    } else {
+      dem_.emplace(dem_parameters(config), std::move(disks));
+    }
     saltation_.update(dem_->disks(), 0.0);
     map_particles();
     if (init.fluid_inside_particles == FluidInsideParticles::kParticleVelocity)
@@ -392,7 +435,11 @@ FlowSample Simulation::sample() {
     for (double a : wall_acceleration_bottom_) sum += std::abs(a);
     for (double a : wall_acceleration_top_) sum += std::abs(a);
     const double mean = sum / static_cast<double>(2 * fluid_.nx());
-    s.model_wall_shear_Pa = rho * units_.velocity_to_si(1.0) * units_.velocity_to_si(1.0) * mean;
+    const double stress_scale = rho * units_.velocity_to_si(1.0) * units_.velocity_to_si(1.0);
+    s.model_wall_shear_Pa = stress_scale * mean;
+    double top = 0;
+    for (double a : wall_acceleration_top_) top += std::abs(a);
+    s.top_wall_shear_Pa = stress_scale * top / static_cast<double>(fluid_.nx());
   }
   return s;
 }

@@ -56,10 +56,19 @@ struct FlowSample {
   // The wall model's instantaneous wall shear stress rho u_tau^2, the mean of
   // both walls (0 without a wall model).
   double model_wall_shear_Pa = 0;
+  // The same on the top wall alone (bed.csv: the bed's share of the pressure gradient).
+  double top_wall_shear_Pa = 0;
   // Mean streamwise fluid velocity at the height of the largest bead's top,
   // over the cells there that no particle covers (0 without particles): the
   // velocity bed-load beads are compared with (Julien & Bounvilay 2013).
   double fluid_vx_at_bead_top_m_s = 0;
+};
+
+// How the deposited bed of a `bed` layout settled before the flow started.
+struct BedSettlingReport {
+  double settling_time_s = 0;
+  double max_speed_m_s = 0;  // the fastest disk when the flow started
+  bool at_rest = false;
 };
 
 class Simulation {
@@ -90,6 +99,8 @@ class Simulation {
   int ny() const { return fluid_.ny(); }
   const lbm::BodyForceDrive& drive() const { return drive_; }
   double last_bulk_velocity() const { return last_bulk_velocity_; }
+  // Set for a `bed` layout only.
+  const std::optional<BedSettlingReport>& bed_settling() const { return bed_settling_; }
   const lbm::MixingLengthWallModel* wall_model() const {
     return wall_model_ ? &*wall_model_ : nullptr;
   }
@@ -124,6 +135,7 @@ class Simulation {
   std::vector<double> wall_velocity_bottom_, wall_velocity_top_;
   std::vector<double> wall_acceleration_bottom_, wall_acceleration_top_;
   std::optional<dem::DemSystem> dem_;
+  std::optional<BedSettlingReport> bed_settling_;
   imb::ImbCoupling imb_;
   std::vector<imb::SolidBody> bodies_;
   std::vector<imb::BodyLoad> loads_;

@@ -6,6 +6,8 @@
 #include <array>
 #include <vector>
 
+#include "engine/dem/bed_deposition.hpp"
+#include "engine/dem/bed_settling.hpp"
 #include "engine/dem/contact_law.hpp"
 #include "engine/imb/imb_coupling.hpp"
 #include "engine/lbm/body_force_drive.hpp"
@@ -71,7 +73,7 @@ struct DiskSpec {
   double vx_m_s = 0, vy_m_s = 0;
 };
 
-enum class ParticleLayout { kBedRow, kExplicit };
+enum class ParticleLayout { kBedRow, kExplicit, kBed };
 
 struct ParticlesConfig {
   int count = 0;                   // kBedRow: number of equal disks on the bottom wall
@@ -81,6 +83,10 @@ struct ParticlesConfig {
   double gap_radii = 1.0;  // surface gap between neighbours, in radii (docs/method.md section 6)
   double first_x_m = 0.1;          // centre of particle 1
   std::vector<DiskSpec> disks;     // kExplicit
+  // kBed: count above (0: bed_height_m or solid_fraction), sizes and seed here; density and
+  // thickness come from this config.
+  dem::BedDeposit bed;
+  dem::SettlingOptions settling;
   bool fixed = false;              // obstacles: held in place, zero velocity
   dem::ContactParameters contact;
   double time_step_fraction = 1.0 / 20.0;  // dt_D / smallest contact period

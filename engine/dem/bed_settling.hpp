@@ -1,0 +1,37 @@
+// The short DEM settling of a deposited bed under gravity in still fluid (buoyant weight, no
+// drag): the pile is already stable (bed_deposition.hpp), so this loads its contacts and lets
+// the dashpots take out the motion that loading starts, until every disk is at rest.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "engine/dem/contact_history.hpp"
+#include "engine/dem/dem_system.hpp"
+#include "engine/dem/disk.hpp"
+
+namespace pf::dem {
+
+struct SettlingOptions {
+  double rest_speed_m_s = 1e-6;   // at rest: no disk faster than this
+  double max_time_s = 0.05;       // give up after this much DEM time
+  double check_interval_s = 1e-4; // speeds are checked this often
+};
+
+// Everything the run needs to start from the settled bed bit for bit: disks with their contact
+// forces and the tangential spring history (DemSystem::restore).
+struct SettledBed {
+  std::vector<Disk> disks;
+  std::vector<ContactHistoryEntry> history;
+  double settling_time_s = 0.0;
+  double max_speed_m_s = 0.0;  // at the end; above rest_speed_m_s when max_time_s ran out
+  bool at_rest = false;
+};
+
+SettledBed settle_bed(const DemParameters& parameters, std::vector<Disk> disks,
+                      const SettlingOptions& options = {});
+
+// The fastest disk's speed, counting the rim speed |omega| r of its spin.
+double max_disk_speed_m_s(std::span<const Disk> disks);
+
+}  // namespace pf::dem

@@ -1,0 +1,58 @@
+# A dense bed, the study's own next step (its conclusion: five beads limit the
+# particle interactions; closely spaced clusters should be studied next).
+# 300 beads of 6-10 mm (uniform in d, seeded) are rained onto the pipe bottom,
+# settled under their buoyant weight in still water, and then carried by a flow
+# that a pump holds at a bulk velocity of 1.5 m/s. bed.csv and bed_profile.csv
+# record the transport rate, the bead velocity against height, the saltating
+# fraction, the porosity and the bed's shear (docs/method.md section 9).
+name: dense-bed
+description: 300 beads of 6-10 mm deposited as a bed, pump holding bulk 1.5 m/s
+pipe:
+  length_m: 0.5
+  diameter_m: 0.1
+lattice:
+  dx_m: 1.0e-3
+  dt_s: 1.0e-5
+  thickness_m: 1.0e-3
+fluid:
+  density_kg_m3: 1000
+  viscosity_m2_s: 1.0e-6
+  collision: regularized
+  smagorinsky_constant: 0.14
+  wall_model: mixing_length
+initial_flow:
+  velocity_m_s: 1.5
+  velocity_is: bulk
+  power_law_exponent: 7.0
+  perturbation: 1.0e-3
+drive:
+  mode: bulk_velocity
+  target_bulk_velocity_m_s: 1.5
+particles:
+  layout: bed
+  count: 300
+  density_kg_m3: 2650
+  bed:
+    size_distribution: uniform
+    min_diameter_m: 0.006
+    max_diameter_m: 0.010
+    seed: 1
+contact:
+  normal_stiffness_N_m: 2.0e7
+  tangential_stiffness_N_m: 2.0e7
+  friction: 0.8
+  restitution: 0.6
+  # Without rolling resistance a pile of frictional disks has rolling mechanisms
+  # and creeps: the deposited bed of this scene was still speeding up after
+  # 50 ms of settling (a bead at 0.03 m/s). EPSD rolling resistance with
+  # mu_r = 0.1, a common value for rounded grains, holds it: at rest below
+  # 1e-6 m/s within about 20 ms (docs/method.md section 9).
+  rolling_model: epsd
+  rolling_friction: 0.1
+gravity_m_s2: [0, -9.81]
+run:
+  duration_s: 0.5
+output:
+  interval_s: 0.02
+  png_frames: true
+  video: true
