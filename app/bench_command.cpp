@@ -36,14 +36,22 @@ struct KernelVariant {
   const char* name;
   lbm::CollisionOperator op;
   double smagorinsky_constant;
+  lbm::StreamingScheme streaming;
 };
 
-// The study's tau0 (docs/method.md section 2); C_s as the default scene.
+const char* streaming_name(lbm::StreamingScheme s) { return s == lbm::StreamingScheme::kAa ? "aa" : "pull"; }
+
+// The study's tau0 (docs/method.md section 2); C_s as the default scene. Each
+// operator under both streaming schemes, BGK first in each (the LES cost is
+// taken against the plain BGK of the same scheme).
 constexpr double kStudyTau0 = 0.50003;
 constexpr KernelVariant kVariants[] = {
-    {"bgk", lbm::CollisionOperator::kBgk, 0.0},
-    {"bgk+les", lbm::CollisionOperator::kBgk, 0.14},
-    {"regularized+les", lbm::CollisionOperator::kRegularized, 0.14},
+    {"bgk", lbm::CollisionOperator::kBgk, 0.0, lbm::StreamingScheme::kAa},
+    {"bgk+les", lbm::CollisionOperator::kBgk, 0.14, lbm::StreamingScheme::kAa},
+    {"regularized+les", lbm::CollisionOperator::kRegularized, 0.14, lbm::StreamingScheme::kAa},
+    {"bgk", lbm::CollisionOperator::kBgk, 0.0, lbm::StreamingScheme::kPull},
+    {"bgk+les", lbm::CollisionOperator::kBgk, 0.14, lbm::StreamingScheme::kPull},
+    {"regularized+les", lbm::CollisionOperator::kRegularized, 0.14, lbm::StreamingScheme::kPull},
 };
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -74,8 +82,9 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
   }
   // The fluid kernel alone on the same lattice with the scene's collision, in
   // the same minute: the coupled step's goal is a fraction of it.
-  const perf::Throughput fluid_alone = perf::measure_fluid(
-      simulation.nx(), simulation.ny(), simulation.fluid().collision(), request.min_seconds);
+  const perf::Throughput fluid_alone =
+      perf::measure_fluid(simulation.nx(), simulation.ny(), simulation.fluid().collision(),
+                          simulation.fluid().streaming(), request.min_seconds);
 
   const std::optional<FrameCost> frame_cost = measure_frame_cost(simulation, scene, 20);
   const double step_s = seconds / request.coupled_steps;
@@ -88,6 +97,7 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
       {"kernel", "coupled"},
       {"scene", scene.name},
       {"precision", "float64"},
+      {"streaming", streaming_name(simulation.fluid().streaming())},
       {"limit_mlups", limit.mlups},
       {"nx", simulation.nx()},
       {"ny", simulation.ny()},
@@ -128,8 +138,9 @@ int bench_command(const BenchRequest& request) {
 
   nlohmann::json rows = nlohmann::json::array();
   if (!request.json)
-    fmt::print("{:>11} {:>7} {:>16} {:>9} {:>12} {:>10} {:>14} {:>9}\n", "lattice", "threads",
-               "kernel", "MLUPS", "limit MLUPS", "% of limit", "in-place limit", "LES cost");
+    fmt::print("{:>11} {:>7} {:>16} {:>9} {:>9} {:>12} {:>10} {:>14} {:>10} {:>9}\n", "lattice",
+               "threads", "kernel", "streaming", "MLUPS", "limit MLUPS", "% of limit",
+               "in-place limit", "% in-place", "LES cost");
   for (const Size& size : sizes) {
     for (int t : threads) {
       omp_set_num_threads(t);
@@ -142,7 +153,8 @@ int bench_command(const BenchRequest& request) {
         p.op = v.op;
         p.tau0 = kStudyTau0;
         p.smagorinsky_constant = v.smagorinsky_constant;
-        const perf::Throughput fluid = perf::measure_fluid(size.nx, size.ny, p, request.min_seconds);
+        const perf::Throughput fluid =
+            perf::measure_fluid(size.nx, size.ny, p, v.streaming, request.min_seconds);
         if (v.op == lbm::CollisionOperator::kBgk && v.smagorinsky_constant == 0) plain_bgk = fluid.mlups;
         const double les_cost = plain_bgk > 0 ? plain_bgk / fluid.mlups - 1 : 0;
         rows.push_back({{"nx", size.nx},
@@ -150,6 +162,7 @@ int bench_command(const BenchRequest& request) {
                         {"threads", t},
                         {"precision", "float64"},
                         {"kernel", v.name},
+                        {"streaming", streaming_name(v.streaming)},
                         {"mlups", fluid.mlups},
                         {"limit_mlups", limit.mlups},
                         {"limit_bandwidth_GB_s", limit.mlups * perf::kBytesPerCellUpdate * 1e-3},
@@ -159,9 +172,10 @@ int bench_command(const BenchRequest& request) {
                         {"cost_over_bgk", les_cost},
                         {"steps", fluid.steps}});
         if (!request.json)
-          fmt::print("{:>11} {:>7} {:>16} {:>9.1f} {:>12.1f} {:>9.0f}% {:>14.1f} {:>8.0f}%\n",
-                     fmt::format("{}x{}", size.nx, size.ny), t, v.name, fluid.mlups, limit.mlups,
-                     100 * fluid.mlups / limit.mlups, in_place.mlups, 100 * les_cost);
+          fmt::print("{:>11} {:>7} {:>16} {:>9} {:>9.1f} {:>12.1f} {:>9.0f}% {:>14.1f} {:>9.0f}% {:>8.0f}%\n",
+                     fmt::format("{}x{}", size.nx, size.ny), t, v.name, streaming_name(v.streaming),
+                     fluid.mlups, limit.mlups, 100 * fluid.mlups / limit.mlups, in_place.mlups,
+                     100 * fluid.mlups / in_place.mlups, 100 * les_cost);
         std::fflush(stdout);
       }
     }

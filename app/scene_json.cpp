@@ -30,7 +30,8 @@ nlohmann::json scene_to_json(const Scene& s) {
                 {"viscosity_m2_s", c.fluid.viscosity_m2_s},
                 {"collision", collision_name(c.fluid.collision)},
                 {"smagorinsky_constant", c.fluid.smagorinsky_constant},
-                {"wall_model", c.fluid.wall_model == lbm::WallModel::kNone ? "none" : "mixing_length"}};
+                {"wall_model", c.fluid.wall_model == lbm::WallModel::kNone ? "none" : "mixing_length"},
+                {"streaming", c.fluid.streaming == lbm::StreamingScheme::kPull ? "pull" : "aa"}};
   j["initial_flow"] = {{"velocity_m_s", c.initial_flow.velocity_m_s},
                        {"velocity_is", c.initial_flow.velocity_is_bulk ? "bulk" : "centreline"},
                        {"power_law_exponent", c.initial_flow.exponent},

@@ -98,6 +98,8 @@ void read_fluid(MapReader r, sim::FluidConfig& fluid) {
       r.number("smagorinsky_constant", fluid.smagorinsky_constant, between(0.0, 1.0, ""));
   fluid.wall_model = static_cast<lbm::WallModel>(
       r.choice("wall_model", {"none", "mixing_length"}, static_cast<int>(fluid.wall_model)));
+  fluid.streaming = static_cast<lbm::StreamingScheme>(
+      r.choice("streaming", {"pull", "aa"}, static_cast<int>(fluid.streaming)));
 }
 
 void read_initial_flow(MapReader r, sim::InitialFlowConfig& flow) {

@@ -39,7 +39,6 @@ bool same_cells(const std::vector<Cover>& a, const std::vector<Cover>& b) {
 
 // What the solid term of one covered cell k reads, besides the populations.
 struct SolidTermInputs {
-  const std::uint32_t* cells;
   const double* weight;
   const double* rho;
   const double* ux;
@@ -48,12 +47,11 @@ struct SolidTermInputs {
   const double* us_y;
 };
 
-// Blends the solid term into cell k's post-collision populations `out` and
-// returns the momentum it gave the fluid.
+// Blends the solid term into cell k's post-collision populations, element
+// collided_at[i][k] of `collided`, and returns the momentum it gave the fluid.
 inline void apply_solid_term(const SolidTermInputs& in, const double* const (&streamed)[lbm::kQ],
-                             double* const (&out)[lbm::kQ], long k, double& gained_x,
-                             double& gained_y) {
-  const std::uint32_t cell = in.cells[k];
+                             double* collided, const std::int64_t* const (&collided_at)[lbm::kQ],
+                             long k, double& gained_x, double& gained_y) {
   const double weight = in.weight[k];
   double gx = 0, gy = 0;
 #pragma GCC unroll 9
@@ -62,8 +60,9 @@ inline void apply_solid_term(const SolidTermInputs& in, const double* const (&st
     const double f_i = streamed[i][k], f_o = streamed[o][k];
     const double omega_s = f_o - f_i + lbm::equilibrium(i, in.rho[k], in.us_x[k], in.us_y[k]) -
                            lbm::equilibrium(o, in.rho[k], in.ux[k], in.uy[k]);
-    // out already holds the fluid kernel's post-collision value of this cell.
-    out[i][cell] = (1.0 - weight) * out[i][cell] + weight * (f_i + omega_s);
+    // It already holds the fluid kernel's post-collision value of this cell.
+    double& out = collided[collided_at[i][k]];
+    out = (1.0 - weight) * out + weight * (f_i + omega_s);
     gx += weight * omega_s * lbm::kCx[i];
     gy += weight * omega_s * lbm::kCy[i];
   }
@@ -252,7 +251,6 @@ void ImbCoupling::collide(lbm::FluidSolver& fluid, std::span<const SolidBody> bo
     throw std::logic_error(
         "ImbCoupling::collide: the fluid did not capture the covered cells; call "
         "map(bodies, fluid) before its stream_collide()");
-  lbm::LbmField& next = fluid.next();
   const long groups = static_cast<long>(cells_.size());
   solid_velocity_x_.resize(groups);
   solid_velocity_y_.resize(groups);
@@ -286,23 +284,25 @@ void ImbCoupling::collide(lbm::FluidSolver& fluid, std::span<const SolidBody> bo
   }
   // The solid term for all covered cells at once, from the kernel's capture
   // (unit-stride over the cells, so it vectorizes like the kernel).
-  double* const out[kQ] = {next.direction(0), next.direction(1), next.direction(2),
-                           next.direction(3), next.direction(4), next.direction(5),
-                           next.direction(6), next.direction(7), next.direction(8)};
+  double* const collided = fluid.collided_populations();
+  const std::int64_t* const collided_at[kQ] = {
+      captured.collided_at(0), captured.collided_at(1), captured.collided_at(2),
+      captured.collided_at(3), captured.collided_at(4), captured.collided_at(5),
+      captured.collided_at(6), captured.collided_at(7), captured.collided_at(8)};
   const double* const streamed[kQ] = {captured.streamed(0), captured.streamed(1), captured.streamed(2),
                                       captured.streamed(3), captured.streamed(4), captured.streamed(5),
                                       captured.streamed(6), captured.streamed(7), captured.streamed(8)};
-  const SolidTermInputs in{cells_.data(), weight_.data(), captured.rho(), captured.ux(),
-                           captured.uy(), solid_velocity_x_.data(), solid_velocity_y_.data()};
+  const SolidTermInputs in{weight_.data(), captured.rho(), captured.ux(), captured.uy(),
+                           solid_velocity_x_.data(), solid_velocity_y_.data()};
   double* const gained_x = exchange_x_.data();
   double* const gained_y = exchange_y_.data();
   // One thread for small particle sets: a parallel region costs more there.
   if (groups > 8192) {
 #pragma omp parallel for simd schedule(static)
-    for (long k = 0; k < groups; ++k) apply_solid_term(in, streamed, out, k, gained_x[k], gained_y[k]);
+    for (long k = 0; k < groups; ++k) apply_solid_term(in, streamed, collided, collided_at, k, gained_x[k], gained_y[k]);
   } else {
 #pragma omp simd
-    for (long k = 0; k < groups; ++k) apply_solid_term(in, streamed, out, k, gained_x[k], gained_y[k]);
+    for (long k = 0; k < groups; ++k) apply_solid_term(in, streamed, collided, collided_at, k, gained_x[k], gained_y[k]);
   }
   // The bodies take the opposite of what the fluid gained (Newton's third
   // law), shared by their fraction of the cell; summed per body in cover

@@ -74,7 +74,7 @@ class ImbCoupling {
   // The same, and tells the fluid which cells to capture for collide().
   void map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid);
 
-  // After FluidSolver::stream_collide() (whose output in fluid.next() is the
+  // After FluidSolver::stream_collide() (whose collided populations are the
   // plain-fluid collision of every cell): blends in the Noble-Torczynski
   // solid term for each covered cell and returns each body's load.
   // f' = (1 - B) f_fluid-post + B (f + Omega_s), Omega_s_i = f_-i - f_i +

@@ -25,6 +25,7 @@ void CapturedCells::assign(int nx, int ny, std::span<const std::uint32_t> cells)
   }
   for (; row < ny; ++row) row_first_run_[row + 1] = runs_.size();
   streamed_.resize(kQ * cells_.size());
+  collided_at_.resize(kQ * cells_.size());
   rho_.resize(cells_.size());
   ux_.resize(cells_.size());
   uy_.resize(cells_.size());

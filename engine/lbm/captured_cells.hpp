@@ -35,6 +35,11 @@ class CapturedCells {
   // the collision started from, rho and u (with the Guo half-force shift) and tau.
   double* streamed(int i) { return streamed_.data() + i * cells_.size(); }
   const double* streamed(int i) const { return streamed_.data() + i * cells_.size(); }
+  // Where the collision left population i of each slot: an offset from
+  // FluidSolver::collided_populations(). The streaming scheme decides it (the
+  // AA pattern's neighbour pass leaves it in a neighbour's slot).
+  std::int64_t* collided_at(int i) { return collided_at_.data() + i * cells_.size(); }
+  const std::int64_t* collided_at(int i) const { return collided_at_.data() + i * cells_.size(); }
   double* rho() { return rho_.data(); }
   double* ux() { return ux_.data(); }
   double* uy() { return uy_.data(); }
@@ -49,6 +54,7 @@ class CapturedCells {
   std::vector<Run> runs_;
   std::vector<std::size_t> row_first_run_;  // ny + 1 offsets into runs_
   std::vector<double> streamed_;            // kQ x size(), direction-major
+  std::vector<std::int64_t> collided_at_;   // kQ x size(), direction-major
   std::vector<double> rho_, ux_, uy_, tau_;
 };
 

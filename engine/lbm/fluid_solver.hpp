@@ -1,5 +1,5 @@
 // FluidSolver: the D2Q9 fluid on a periodic channel with bounce-back walls,
-// advanced by one fused pull stream-collide kernel (OpenMP over rows).
+// advanced by one fused stream-collide kernel (OpenMP over rows), pull or AA.
 #pragma once
 
 #include <span>
@@ -31,12 +31,14 @@ struct MacroscopicFields {
 class FluidSolver {
  public:
   FluidSolver(int nx, int ny, const CollisionParameters& collision,
-              BoundaryY boundary = BoundaryY::kWalls);
+              BoundaryY boundary = BoundaryY::kWalls,
+              StreamingScheme streaming = StreamingScheme::kAa);
 
-  int nx() const { return current_.nx(); }
-  int ny() const { return current_.ny(); }
+  int nx() const { return lattice_.nx(); }
+  int ny() const { return lattice_.ny(); }
   const CollisionParameters& collision() const { return collision_; }
   BoundaryY boundary() const { return boundary_; }
+  StreamingScheme streaming() const { return streaming_; }
 
   // Cells (y * nx + x, increasing) whose streamed state every following
   // stream_collide() records in captured(), until the next call.
@@ -59,13 +61,17 @@ class FluidSolver {
   void initialize_equilibrium(std::span<const double> rho, std::span<const double> ux,
                               std::span<const double> uy);
 
-  // Streams the current post-collision field into `next` and collides there.
-  // The coupling may then overwrite particle-covered cells of next() before
-  // swap() makes it current.
+  // Streams the current post-collision state and collides every cell. The
+  // coupling may then overwrite the collided populations of captured cells
+  // (collided_populations()) before finish_step() makes the result current.
   FluidStepTotals stream_collide();
-  void swap() { current_.raw().swap(next_.raw()); }
-  // stream_collide() then swap(): a fluid-only step.
+  void finish_step();
+  // stream_collide() then finish_step(): a fluid-only step.
   FluidStepTotals step();
+
+  // Where the last stream_collide() left the post-collision populations:
+  // population i of captured cell k is element captured().collided_at(i)[k].
+  double* collided_populations() { return collided_base_; }
 
   // Per-row base relaxation time (molecular plus a wall model's eddy
   // viscosity): row y relaxes towards tau0[y], with the LES on top. Every row
@@ -77,9 +83,18 @@ class FluidSolver {
   // streamed moments, before any coupling overwrote covered cells).
   std::span<const FluidStepTotals> row_totals() const { return row_totals_; }
 
-  const LbmField& current() const { return current_; }
-  LbmField& current() { return current_; }
-  LbmField& next() { return next_; }
+  // The populations arriving at (x, y) that the next collision starts from.
+  void streamed_populations(int x, int y, double (&f)[kQ]) const;
+
+  // The current post-collision state in the pull kernel's layout (LbmField:
+  // population i of cell (x, y), before it streams, at i * cells + y * nx + x),
+  // whatever the scheme: for checkpoints and comparisons. The lattice itself
+  // where it is in that layout, else reordered into scratch.
+  std::span<const double> post_collision_populations(std::vector<double>& scratch) const;
+  std::vector<double> post_collision_populations() const;
+  std::size_t population_count() const { return lattice_.raw().size(); }
+  // Replaces the state by post-collision populations in that layout.
+  void restore_post_collision_populations(std::vector<double> populations);
 
   // The streamwise velocity of row y that the next collision will see, with
   // the body force's half shift but not the wall stress's (which is computed
@@ -93,10 +108,16 @@ class FluidSolver {
  private:
   CollisionParameters collision_;
   BoundaryY boundary_;
+  StreamingScheme streaming_;
   double accel_x_ = 0;
   double accel_y_ = 0;
-  LbmField current_;
-  LbmField next_;
+  // The current state. Pull: post-collision, in the LbmField layout. AA: the
+  // same after an even number of passes; after an odd number it holds the
+  // streamed populations, f_i(x, y) in the opposite direction's slot of (x, y).
+  LbmField lattice_;
+  LbmField next_;  // pull only: the second lattice
+  bool streamed_in_place_ = false;  // AA: the lattice holds streamed populations
+  double* collided_base_ = nullptr;
   std::vector<double> row_tau0_;
   std::vector<RowRelaxation> rows_;  // row_tau0_ with 1/tau0, as the kernel reads it
   CapturedCells captured_;

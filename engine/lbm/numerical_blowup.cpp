@@ -3,7 +3,6 @@
 
 #include <cmath>
 
-#include "engine/lbm/streaming.hpp"
 
 namespace pf::lbm {
 
@@ -17,11 +16,10 @@ bool totals_are_sane(const FluidStepTotals& totals, double cells, const SaneRang
 
 bool find_insane_cell(const FluidSolver& solver, const SaneRange& range, int& x, int& y,
                       double& rho, double& speed) {
-  const LbmField& field = solver.current();
-  for (int j = 0; j < field.ny(); ++j) {
-    for (int i = 0; i < field.nx(); ++i) {
+  for (int j = 0; j < solver.ny(); ++j) {
+    for (int i = 0; i < solver.nx(); ++i) {
       double f[kQ];
-      gather_cell(field, solver.boundary(), i, j, f);
+      solver.streamed_populations(i, j, f);
       const CellMoments m =
           cell_moments(f, solver.body_acceleration_x(), solver.body_acceleration_y());
       const double s = std::sqrt(m.ux * m.ux + m.uy * m.uy);

@@ -29,8 +29,8 @@ Throughput time_steps(int nx, int ny, double min_seconds, Step&& step) {
 }  // namespace
 
 Throughput measure_fluid(int nx, int ny, const lbm::CollisionParameters& collision,
-                         double min_seconds) {
-  lbm::FluidSolver solver(nx, ny, collision);
+                         lbm::StreamingScheme streaming, double min_seconds) {
+  lbm::FluidSolver solver(nx, ny, collision, lbm::BoundaryY::kWalls, streaming);
   lbm::PowerLawProfile profile;
   profile.centreline_velocity = 0.01;
   profile.perturbation = 1e-3;

@@ -213,14 +213,15 @@ void write_all(HashingWriter& out, const Simulation& simulation, const Checkpoin
   out.section(kApplicationTag, meta.application);
 
   const lbm::FluidSolver& fluid = simulation.fluid();
-  const std::vector<double>& populations = fluid.current().raw();
+  std::vector<double> reordered;  // only where the lattice is not in that layout (AA, odd step)
+  const std::span<const double> populations = fluid.post_collision_populations(reordered);
   ByteBuffer fluid_head;
   fluid_head.put(static_cast<std::int32_t>(fluid.nx()));
   fluid_head.put(static_cast<std::int32_t>(fluid.ny()));
   fluid_head.put(fluid.body_acceleration_x());
   fluid_head.put(fluid.body_acceleration_y());
   fluid_head.put(static_cast<std::uint64_t>(populations.size()));
-  // The populations go straight from the solver's memory: no copy of the largest state.
+  // The populations go straight from the solver's memory where they can.
   out.section(kFluidTag, fluid_head.bytes(), populations.data(),
               populations.size() * sizeof(double));
 

@@ -125,7 +125,7 @@ Simulation::Simulation(const SimulationConfig& config)
              config.lattice.thickness_m),
       fluid_(fluid_cells_x(config),
              lattice_cells(config.pipe.diameter_m, config.lattice.dx_m),
-             collision_parameters(config, units_), fluid_boundary(config)),
+             collision_parameters(config, units_), fluid_boundary(config), config.fluid.streaming),
       drive_(drive_parameters(config.drive, units_)),
       imb_(fluid_.nx(), fluid_.ny(), config.coupling, config.boundary_y),
       saltation_(config.particles.saltation_threshold_diameters) {
@@ -175,7 +175,7 @@ Simulation::Simulation(const SimulationConfig& config)
 }
 
 void Simulation::restore_state(SimulationState state) {
-  const std::size_t populations = fluid_.current().raw().size();
+  const std::size_t populations = fluid_.population_count();
   if (state.populations.size() != populations) {
     std::ostringstream msg;
     msg << "restore_state: " << state.populations.size() << " fluid populations for a "
@@ -200,7 +200,7 @@ void Simulation::restore_state(SimulationState state) {
     restored.emplace(dem::DemSystem::restore(dem_parameters(config_), std::move(state.disks),
                                              std::move(state.contact_history), state.dem_time_s));
   }
-  fluid_.current().raw() = std::move(state.populations);
+  fluid_.restore_post_collision_populations(std::move(state.populations));
   if (wall_model_) wall_model_->restore(state.row_relaxation);
   fluid_.set_row_relaxation(state.row_relaxation);
   fluid_.set_body_acceleration(state.body_acceleration_x, state.body_acceleration_y);
@@ -258,7 +258,7 @@ void Simulation::step() {
     ScopedPhase timed(timers_, Phase::kCoupling);
     imb_.collide(fluid_, bodies_, loads_);
   }
-  fluid_.swap();
+  fluid_.finish_step();
   check_fluid(totals);
   last_bulk_velocity_ = totals.momentum_x / totals.mass;
   if (wall_model_) {

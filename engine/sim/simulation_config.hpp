@@ -11,6 +11,7 @@
 #include "engine/lbm/body_force_drive.hpp"
 #include "engine/lbm/collision.hpp"
 #include "engine/lbm/numerical_blowup.hpp"
+#include "engine/lbm/streaming.hpp"
 #include "engine/lbm/wall_model.hpp"
 
 namespace pf::sim {
@@ -39,6 +40,9 @@ struct FluidConfig {
   // Near-wall treatment (docs/method.md section 3): the mixing-length eddy
   // viscosity with a wall function, or none (the resolved 2D LES alone).
   lbm::WallModel wall_model = lbm::WallModel::kMixingLength;
+  // How the kernel streams (same numbers either way): AA in one lattice, or
+  // pull between two (bench/README.md has the measurement behind the default).
+  lbm::StreamingScheme streaming = lbm::StreamingScheme::kAa;
 };
 
 // What the fluid under a particle starts with. The profile alone (the study's

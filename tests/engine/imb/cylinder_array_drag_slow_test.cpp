@@ -53,7 +53,7 @@ DragResult array_drag(int cell, double solid_fraction, Weighting weighting) {
   for (int s = 0; s < steps; ++s) {
     fluid.stream_collide();
     imb.collide(fluid, body, loads);
-    fluid.swap();
+    fluid.finish_step();
   }
   lbm::MacroscopicFields m;
   fluid.compute_macroscopic(m);

@@ -47,7 +47,7 @@ double torque_after(SolidVelocity solid_velocity, int steps) {
   for (int s = 0; s < steps; ++s) {
     fluid.stream_collide();
     imb.collide(fluid, body, loads);
-    fluid.swap();
+    fluid.finish_step();
   }
   return loads[0].torque;
 }

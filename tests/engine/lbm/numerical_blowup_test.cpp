@@ -14,7 +14,9 @@ TEST(NumericalBlowup, FindsTheCellWithNaN) {
   const std::size_t n = 200;
   std::vector<double> rho(n, 1.0), zero(n, 0.0);
   solver.initialize_equilibrium(rho, zero, zero);
-  solver.current().at(3, 7, 4) = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> populations = solver.post_collision_populations();
+  populations[3 * n + 4 * 20 + 7] = std::numeric_limits<double>::quiet_NaN();  // direction 3 of (7, 4)
+  solver.restore_post_collision_populations(std::move(populations));
   const FluidStepTotals t = solver.step();
   EXPECT_FALSE(totals_are_sane(t, n, SaneRange{}));
   int x = -1, y = -1;

@@ -58,7 +58,7 @@ void expect_les_off_is_bgk(CollisionOperator op) {
     a.step();
     b.step();
   }
-  EXPECT_EQ(a.current().raw(), b.current().raw());
+  EXPECT_EQ(a.post_collision_populations(), b.post_collision_populations());
 }
 
 TEST(Smagorinsky, ZeroConstantIsBgkBitForBit) { expect_les_off_is_bgk(CollisionOperator::kBgk); }

@@ -7,7 +7,9 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -92,7 +94,8 @@ void expect_same_disk(const dem::Disk& a, const dem::Disk& b) {
 
 void expect_same_run(const Simulation& a, const Simulation& b) {
   EXPECT_EQ(a.step_count(), b.step_count());
-  expect_same_bits(a.fluid().current().raw(), b.fluid().current().raw(), "fluid populations");
+  expect_same_bits(a.fluid().post_collision_populations(), b.fluid().post_collision_populations(),
+                   "fluid populations");
   EXPECT_EQ(bits(a.drive().integral()), bits(b.drive().integral()));
   EXPECT_EQ(bits(a.drive().acceleration()), bits(b.drive().acceleration()));
   EXPECT_EQ(bits(a.last_bulk_velocity()), bits(b.last_bulk_velocity()));
@@ -172,14 +175,14 @@ class CheckpointTest : public ::testing::Test {
   static std::string refusal(const std::string& file, const SimulationConfig& config,
                              const std::string& scene_hash) {
     Simulation sim(config);
-    const std::vector<double> before = sim.fluid().current().raw();
+    const std::vector<double> before = sim.fluid().post_collision_populations();
     CheckpointMeta expected;
     expected.scene_hash = scene_hash;
     try {
       restore_checkpoint(file, sim, expected);
     } catch (const CheckpointError& e) {
       EXPECT_EQ(sim.step_count(), 0) << "a refused restore changed the run";
-      EXPECT_EQ(sim.fluid().current().raw(), before) << "a refused restore changed the run";
+      EXPECT_EQ(sim.fluid().post_collision_populations(), before) << "a refused restore changed the run";
       return e.what();
     }
     ADD_FAILURE() << "restoring " << file << " was not refused";
@@ -220,6 +223,39 @@ TEST_F(CheckpointTest, HalfRunCheckpointRestoreHalfRunIsBitIdentical) {
 
   advance(resumed, kSteps / 2);
   expect_same_run(straight, resumed);
+}
+
+// The AA lattice holds streamed populations after an odd step count; the
+// checkpoint stores the post-collision state in the pull layout either way,
+// so a run checkpointed there resumes bit for bit, and the pull kernel
+// resumes it too (to round-off: the schemes agree to 1e-12,
+// tests/engine/lbm/streaming_scheme_test.cpp).
+TEST_F(CheckpointTest, OddStepAaCheckpointResumesBitIdenticalAndUnderThePullKernel) {
+  SimulationConfig config = contact_row_scene();
+  config.fluid.streaming = lbm::StreamingScheme::kAa;
+  constexpr long kOdd = 51;
+  Simulation straight(config);
+  advance(straight, 2 * kOdd);
+  const std::string file = write_good_checkpoint(config, kOdd);
+  CheckpointMeta meta;
+  meta.scene_hash = kSceneHash;
+
+  Simulation resumed(config);
+  restore_checkpoint(file, resumed, meta);
+  advance(resumed, kOdd);
+  expect_same_run(straight, resumed);
+
+  SimulationConfig pull_config = config;
+  pull_config.fluid.streaming = lbm::StreamingScheme::kPull;
+  Simulation pull(pull_config);
+  restore_checkpoint(file, pull, meta);
+  advance(pull, kOdd);
+  const std::vector<double> a = straight.fluid().post_collision_populations();
+  const std::vector<double> b = pull.fluid().post_collision_populations();
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
+  EXPECT_LT(worst, 1e-12);
 }
 
 TEST_F(CheckpointTest, MetaRoundTrips) {

@@ -64,7 +64,7 @@ imb::BodyLoad spinning_disk_load(imb::SolidVelocity solid_velocity, double omega
   for (int s = 0; s < steps; ++s) {
     fluid.stream_collide();
     imb.collide(fluid, body, loads);
-    fluid.swap();
+    fluid.finish_step();
   }
   return loads.at(0);
 }

@@ -30,7 +30,7 @@ RunResult run_with_threads(int threads) {
                        {0.120, 0.015, 0.012, 0.0, 0.1},   {0.158, 0.035, 0.012, 0.2, 0.0}};
   Simulation sim(c);
   for (int s = 0; s < 200; ++s) sim.step();
-  return {sim.fluid().current().raw(), sim.last_loads()};
+  return {sim.fluid().post_collision_populations(), sim.last_loads()};
 }
 
 TEST(ThreadCountIndependence, CoupledRunIsBitIdenticalOnOneAndTwoThreads) {
