@@ -32,6 +32,30 @@ const ContactHistoryEntry* ContactHistory::find(const ContactKey& key) const {
   return it != entries_.end() && it->key == key ? &*it : nullptr;
 }
 
+const ContactHistoryEntry* ContactHistory::find(const ContactKey& key, std::size_t& cursor) const {
+  const auto key_below = [](const ContactHistoryEntry& entry, const ContactKey& k) { return entry.key < k; };
+  std::size_t k = std::min(cursor, entries_.size());
+  if (k > 0 && !(entries_[k - 1].key < key)) {
+    // Behind the cursor: search what lies before it.
+    k = std::lower_bound(entries_.begin(), entries_.begin() + k, key, key_below) - entries_.begin();
+  } else {
+    // A few steps forward (the next contact's entry is usually next), then a search.
+    constexpr int kShortScan = 8;
+    for (int step = 0; step < kShortScan && k < entries_.size() && entries_[k].key < key; ++step) ++k;
+    if (k < entries_.size() && entries_[k].key < key)
+      k = std::lower_bound(entries_.begin() + k, entries_.end(), key, key_below) - entries_.begin();
+  }
+  cursor = k;
+  return k < entries_.size() && entries_[k].key == key ? &entries_[k] : nullptr;
+}
+
+void ContactHistory::exchange(std::vector<ContactHistoryEntry>& entries) {
+  if (!std::is_sorted(entries.begin(), entries.end(), key_less)) {
+    std::sort(entries.begin(), entries.end(), key_less);
+  }
+  entries_.swap(entries);
+}
+
 void ContactHistory::replace(std::vector<ContactHistoryEntry>&& entries) {
   // Keys are unique within a step, so the order after sorting is unique: deterministic.
   if (!std::is_sorted(entries.begin(), entries.end(), key_less)) {

@@ -40,11 +40,17 @@ class ContactHistory {
 
   // The entry for key, or nullptr for a new contact (binary search over the sorted entries).
   const ContactHistoryEntry* find(const ContactKey& key) const;
+  // The same, searching from `cursor` (a position in entries(), left where key is or would
+  // be): O(1) for keys looked up in increasing order, as the force loop looks them up; any
+  // other order is still answered correctly.
+  const ContactHistoryEntry* find(const ContactKey& key, std::size_t& cursor) const;
   std::span<const ContactHistoryEntry> entries() const { return entries_; }
   std::size_t size() const { return entries_.size(); }
 
   // Replace everything by the contacts of a new step (any order; sorted here).
   void replace(std::vector<ContactHistoryEntry>&& entries);
+  // The same, handing the old storage back in `entries` for the next step to reuse.
+  void exchange(std::vector<ContactHistoryEntry>& entries);
 
  private:
   std::vector<ContactHistoryEntry> entries_;

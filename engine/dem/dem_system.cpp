@@ -149,11 +149,13 @@ void DemSystem::evaluate_contact_forces(double dt_s) {
   next_history_.clear();
   wall_history_.clear();
 
-  const auto springs_of = [this](const ContactKey& key) {
-    const ContactHistoryEntry* entry = history_.find(key);
+  const auto springs_of = [](const ContactHistoryEntry* entry) {
     return entry ? ContactSprings{entry->tangential_spring_m, entry->rolling_spring_torque_N_m}
                  : ContactSprings{};
   };
+  // Both loops meet their keys in increasing order when ids grow with the index: each
+  // searches the history from where its last key was.
+  std::size_t pair_cursor = 0, wall_cursor = 0;
   const auto record = [this](const ContactKey& key, int first, int second,
                              const ContactGeometry& geometry, const ContactOutcome& outcome,
                              std::vector<ContactHistoryEntry>& history) {
@@ -166,14 +168,17 @@ void DemSystem::evaluate_contact_forces(double dt_s) {
 
   // Disk-disk contacts, in sorted index order (deterministic accumulation).
   const Domain& domain = parameters_.domain;
-  for (const IndexPair& pair : cell_list_.find_pairs(disks_, domain)) {
+  for (const IndexPair& pair : neighbours_.pairs(disks_, domain)) {
     Disk& a = disks_[pair.first];
     Disk& b = disks_[pair.second];
     Eigen::Vector2d d = b.position_m - a.position_m;
     if (domain.periodic_x) d.x() = minimum_image(d.x(), domain.length_m);
+    // The list also holds pairs within its skin: those are left without a square root.
+    const double contact_m = a.radius_m + b.radius_m;
+    if (!(d.squaredNorm() < contact_m * contact_m)) continue;
     const double distance_m = d.norm();
     ContactGeometry geometry;
-    geometry.overlap_m = a.radius_m + b.radius_m - distance_m;
+    geometry.overlap_m = contact_m - distance_m;
     if (!(geometry.overlap_m > 0.0) || distance_m == 0.0) continue;
     geometry.normal = d / distance_m;
     geometry.effective_mass_kg = a.mass_kg * b.mass_kg / (a.mass_kg + b.mass_kg);
@@ -185,10 +190,11 @@ void DemSystem::evaluate_contact_forces(double dt_s) {
     const int first_index = a_first ? pair.first : pair.second;
     const int second_index = a_first ? pair.second : pair.first;
     if (!a_first) geometry.normal = -geometry.normal;
+    const ContactHistoryEntry* entry = history_.find(key, pair_cursor);
     const ContactOutcome outcome =
         evaluate_contact(law_, body_of(first, predicted_velocity_m_s_[first_index]),
                          body_of(second, predicted_velocity_m_s_[second_index]), geometry,
-                         springs_of(key), dt_s, history_.find(key) == nullptr);
+                         springs_of(entry), dt_s, entry == nullptr);
     first.contact_force_N -= outcome.force_on_second_N;
     second.contact_force_N += outcome.force_on_second_N;
     first.contact_torque_N_m += outcome.torque_on_first_N_m;
@@ -218,9 +224,10 @@ void DemSystem::evaluate_contact_forces(double dt_s) {
       geometry.effective_mass_kg = disk.mass_kg;
       geometry.effective_radius_m = disk.radius_m;
       const ContactKey key{disk.id, wall_id};
+      const ContactHistoryEntry* entry = history_.find(key, wall_cursor);
       const ContactOutcome outcome =
           evaluate_contact(law_, body_of(disk, predicted_velocity_m_s_[i]), ContactBody{}, geometry,
-                           springs_of(key), dt_s, history_.find(key) == nullptr);
+                           springs_of(entry), dt_s, entry == nullptr);
       disk.contact_force_N -= outcome.force_on_second_N;
       disk.contact_torque_N_m += outcome.torque_on_first_N_m;
       record(key, i, -1, geometry, outcome, wall_history_);
@@ -229,8 +236,8 @@ void DemSystem::evaluate_contact_forces(double dt_s) {
 
   // Both lists are sorted when ids grow with the index (the placements' numbering): merge in
   // O(C); otherwise sort. Either way the stored order depends only on the keys.
-  std::vector<ContactHistoryEntry> merged;
-  merged.reserve(next_history_.size() + wall_history_.size());
+  std::vector<ContactHistoryEntry>& merged = merged_history_;
+  merged.clear();
   if (std::is_sorted(next_history_.begin(), next_history_.end(), key_less) &&
       std::is_sorted(wall_history_.begin(), wall_history_.end(), key_less)) {
     std::merge(next_history_.begin(), next_history_.end(), wall_history_.begin(),
@@ -239,7 +246,7 @@ void DemSystem::evaluate_contact_forces(double dt_s) {
     merged = next_history_;
     merged.insert(merged.end(), wall_history_.begin(), wall_history_.end());
   }
-  history_.replace(std::move(merged));
+  history_.exchange(merged);
 }
 
 }  // namespace pf::dem

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "engine/dem/cell_list.hpp"
 #include "engine/dem/contact_force.hpp"
 #include "engine/dem/contact_history.hpp"
 #include "engine/dem/contact_law.hpp"
 #include "engine/dem/disk.hpp"
 #include "engine/dem/domain.hpp"
+#include "engine/dem/neighbour_list.hpp"
 
 namespace pf::dem {
 
@@ -93,7 +93,8 @@ class DemSystem {
   std::vector<Eigen::Vector2d> predicted_velocity_m_s_;  // dashpot velocities, see step()
   std::vector<ContactHistoryEntry> next_history_;
   std::vector<ContactHistoryEntry> wall_history_;
-  CellList cell_list_;
+  std::vector<ContactHistoryEntry> merged_history_;  // storage reused every substep
+  NeighbourList neighbours_;
   double contact_period_s_ = 0.0;
   double time_s_ = 0.0;
 };
