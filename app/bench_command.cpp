@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +14,7 @@
 #include "app/drawing.hpp"
 #include "app/scene_error.hpp"
 #include "app/scene_loader.hpp"
+#include "engine/perf/dem_benchmark.hpp"
 #include "engine/perf/fluid_benchmark.hpp"
 #include "engine/sim/simulation.hpp"
 
@@ -138,23 +141,35 @@ int bench_command(const BenchRequest& request) {
 
   nlohmann::json rows = nlohmann::json::array();
   if (!request.json)
-    fmt::print("{:>11} {:>7} {:>16} {:>9} {:>9} {:>12} {:>10} {:>14} {:>10} {:>9}\n", "lattice",
-               "threads", "kernel", "streaming", "MLUPS", "limit MLUPS", "% of limit",
-               "in-place limit", "% in-place", "LES cost");
+    fmt::print("{:>11} {:>7} {:>16} {:>9} {:>9} {:>12} {:>10} {:>14} {:>10} {:>9} {:>9}\n",
+               "lattice", "threads", "kernel", "streaming", "MLUPS", "limit MLUPS", "% of limit",
+               "in-place limit", "% in-place", "LES cost", "CPU MLUPS");
   for (const Size& size : sizes) {
     for (int t : threads) {
       omp_set_num_threads(t);
-      const perf::Throughput limit = perf::measure_stream_limit(size.nx, size.ny, request.min_seconds);
-      const perf::Throughput in_place =
-          perf::measure_in_place_limit(size.nx, size.ny, request.min_seconds);
+      // Every measurement `repeats` times, interleaved, keeping each one's best: on a shared
+      // machine the best of interleaved rounds compares kernels under the most similar load.
+      perf::Throughput limit, in_place;
+      std::vector<perf::Throughput> best(std::size(kVariants));
+      const auto keep_best = [](perf::Throughput& kept, const perf::Throughput& t) {
+        if (t.mlups > kept.mlups) kept = t;
+      };
+      for (int round = 0; round < std::max(1, request.repeats); ++round) {
+        keep_best(limit, perf::measure_stream_limit(size.nx, size.ny, request.min_seconds));
+        keep_best(in_place, perf::measure_in_place_limit(size.nx, size.ny, request.min_seconds));
+        for (std::size_t k = 0; k < std::size(kVariants); ++k) {
+          const KernelVariant& v = kVariants[k];
+          lbm::CollisionParameters p;
+          p.op = v.op;
+          p.tau0 = kStudyTau0;
+          p.smagorinsky_constant = v.smagorinsky_constant;
+          keep_best(best[k], perf::measure_fluid(size.nx, size.ny, p, v.streaming, request.min_seconds));
+        }
+      }
       double plain_bgk = 0;
-      for (const KernelVariant& v : kVariants) {
-        lbm::CollisionParameters p;
-        p.op = v.op;
-        p.tau0 = kStudyTau0;
-        p.smagorinsky_constant = v.smagorinsky_constant;
-        const perf::Throughput fluid =
-            perf::measure_fluid(size.nx, size.ny, p, v.streaming, request.min_seconds);
+      for (std::size_t k = 0; k < std::size(kVariants); ++k) {
+        const KernelVariant& v = kVariants[k];
+        const perf::Throughput& fluid = best[k];
         if (v.op == lbm::CollisionOperator::kBgk && v.smagorinsky_constant == 0) plain_bgk = fluid.mlups;
         const double les_cost = plain_bgk > 0 ? plain_bgk / fluid.mlups - 1 : 0;
         rows.push_back({{"nx", size.nx},
@@ -164,18 +179,21 @@ int bench_command(const BenchRequest& request) {
                         {"kernel", v.name},
                         {"streaming", streaming_name(v.streaming)},
                         {"mlups", fluid.mlups},
+                        {"cpu_mlups", fluid.cpu_mlups},
                         {"limit_mlups", limit.mlups},
                         {"limit_bandwidth_GB_s", limit.mlups * perf::kBytesPerCellUpdate * 1e-3},
                         {"fraction_of_limit", fluid.mlups / limit.mlups},
                         {"in_place_limit_mlups", in_place.mlups},
                         {"fraction_of_in_place_limit", fluid.mlups / in_place.mlups},
                         {"cost_over_bgk", les_cost},
-                        {"steps", fluid.steps}});
+                        {"steps", fluid.steps},
+                        {"repeats", std::max(1, request.repeats)}});
         if (!request.json)
-          fmt::print("{:>11} {:>7} {:>16} {:>9} {:>9.1f} {:>12.1f} {:>9.0f}% {:>14.1f} {:>9.0f}% {:>8.0f}%\n",
-                     fmt::format("{}x{}", size.nx, size.ny), t, v.name, streaming_name(v.streaming),
-                     fluid.mlups, limit.mlups, 100 * fluid.mlups / limit.mlups, in_place.mlups,
-                     100 * fluid.mlups / in_place.mlups, 100 * les_cost);
+          fmt::print(
+              "{:>11} {:>7} {:>16} {:>9} {:>9.1f} {:>12.1f} {:>9.0f}% {:>14.1f} {:>9.0f}% {:>8.0f}% {:>9.1f}\n",
+              fmt::format("{}x{}", size.nx, size.ny), t, v.name, streaming_name(v.streaming),
+              fluid.mlups, limit.mlups, 100 * fluid.mlups / limit.mlups, in_place.mlups,
+              100 * fluid.mlups / in_place.mlups, 100 * les_cost, fluid.cpu_mlups);
         std::fflush(stdout);
       }
     }
@@ -184,6 +202,27 @@ int bench_command(const BenchRequest& request) {
     fmt::print("limit: a pure copy of the 9 population arrays (144 bytes per cell update, float64, "
                "two lattices); in-place limit: the 9 arrays read and written back in one lattice; "
                "LES cost: time over plain BGK.\n\n");
+  if (!request.json && !request.dem_disks.empty() && request.dem_disks.front() > 0)
+    fmt::print("{:>11} {:>9} {:>16} {:>22} {:>14}\n", "DEM disks", "contacts", "ns / substep",
+               "ns / disk / substep", "CPU ns / disk");
+  for (const int disks : request.dem_disks) {
+    if (disks <= 0) continue;
+    const perf::DemThroughput d = perf::measure_dem(disks, request.min_seconds);
+    rows.push_back({{"kernel", "dem"},
+                    {"disks", d.disks},
+                    {"contacts", d.contacts},
+                    {"substeps", d.substeps},
+                    {"ns_per_substep", d.ns_per_substep},
+                    {"ns_per_disk_substep", d.ns_per_disk_substep},
+                    {"cpu_ns_per_disk_substep", d.cpu_ns_per_disk_substep}});
+    if (!request.json)
+      fmt::print("{:>11} {:>9} {:>16.0f} {:>22.1f} {:>14.1f}\n", d.disks, d.contacts,
+                 d.ns_per_substep, d.ns_per_disk_substep, d.cpu_ns_per_disk_substep);
+    std::fflush(stdout);
+  }
+  if (!request.json && !request.dem_disks.empty() && request.dem_disks.front() > 0)
+    fmt::print("DEM: settled beds of 6 mm disks (the study's row up to 5, four hexagonal layers "
+               "beyond), one thread.\n\n");
   std::vector<nlohmann::json> coupled;
   if (!request.coupled_scene.empty()) {
     try {

@@ -11,10 +11,13 @@ struct BenchRequest {
   std::vector<int> threads;        // empty: 1 and 2
   bool json = false;
   double min_seconds = 1.0;
+  int repeats = 1;  // interleaved rounds of the fluid measurements; each keeps its best
   // The coupled case (fluid + IMB + DEM) and the per-frame render cost on this
   // scene; empty: skip them.
   std::string coupled_scene = "scenes/validation.yaml";
   long coupled_steps = 2000;
+  // Settled beds whose DEM substep is timed (serial); empty: skip.
+  std::vector<int> dem_disks = {5, 50, 500, 5000};
 };
 
 int bench_command(const BenchRequest& request);

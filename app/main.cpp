@@ -67,10 +67,16 @@ int run_cli(int argc, char** argv) {
   bench_cmd->add_option("--threads", bench.threads, "OpenMP threads (repeatable; default 1 and 2)");
   bench_cmd->add_option("--seconds", bench.min_seconds, "Minimum timing per measurement")->capture_default_str();
   bench_cmd->add_flag("--json", bench.json, "Print JSON instead of a table");
+  bench_cmd->add_option("--repeats", bench.repeats,
+                        "Interleaved rounds of the fluid measurements, each keeping its best")
+      ->capture_default_str();
   bench_cmd->add_option("--coupled", bench.coupled_scene,
                         "Scene for the coupled-step and frame-cost measurement ('' to skip)")
       ->capture_default_str();
   bench_cmd->add_option("--coupled-steps", bench.coupled_steps, "Steps timed on that scene")
+      ->capture_default_str();
+  bench_cmd->add_option("--dem-disks", bench.dem_disks,
+                        "Disks in the settled beds whose DEM substep is timed (repeatable; 0 to skip)")
       ->capture_default_str();
 
   std::string compare_a, compare_b, compare_diff;

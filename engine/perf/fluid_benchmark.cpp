@@ -1,6 +1,9 @@
 // Fluid-kernel throughput (see fluid_benchmark.hpp).
 #include "engine/perf/fluid_benchmark.hpp"
 
+#include <omp.h>
+#include <time.h>
+
 #include <chrono>
 #include <utility>
 
@@ -16,17 +19,29 @@ template <class Step>
 Throughput time_steps(int nx, int ny, double min_seconds, Step&& step) {
   step();  // warm-up: first touch of every page
   Throughput t;
+  const double cpu_start = process_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   do {
     step();
     ++t.steps;
     t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   } while (t.seconds < min_seconds || t.steps < 3);
-  t.mlups = 1e-6 * static_cast<double>(nx) * ny * t.steps / t.seconds;
+  const double updates = 1e-6 * static_cast<double>(nx) * ny * t.steps;
+  t.mlups = updates / t.seconds;
+  t.cpu_mlups = updates * omp_get_max_threads() / (process_cpu_seconds() - cpu_start);
   return t;
 }
 
+double cpu_seconds(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 }  // namespace
+
+double process_cpu_seconds() { return cpu_seconds(CLOCK_PROCESS_CPUTIME_ID); }
+double thread_cpu_seconds() { return cpu_seconds(CLOCK_THREAD_CPUTIME_ID); }
 
 Throughput measure_fluid(int nx, int ny, const lbm::CollisionParameters& collision,
                          lbm::StreamingScheme streaming, double min_seconds) {

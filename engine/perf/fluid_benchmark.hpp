@@ -11,7 +11,15 @@ struct Throughput {
   double mlups = 0;  // million lattice-cell updates per second
   long steps = 0;
   double seconds = 0;
+  // The same per second of CPU time of the process per thread: on a shared machine the
+  // wall clock also counts the time the threads waited for a core, this does not (but it
+  // counts OpenMP threads spinning at a barrier).
+  double cpu_mlups = 0;
 };
+
+// CPU seconds of this process and of the calling thread.
+double process_cpu_seconds();
+double thread_cpu_seconds();
 
 // Bytes one cell update moves with two float64 lattices: 9 reads + 9 writes.
 inline constexpr double kBytesPerCellUpdate = 2 * 9 * 8;
