@@ -17,6 +17,18 @@ inline constexpr std::array<int, kQ> kOpposite = {0, 3, 4, 1, 2, 7, 8, 5, 6};
 inline constexpr std::array<int, kQ> kMirrorY = {0, 1, 4, 3, 2, 8, 7, 6, 5};
 inline constexpr double kCs2 = 1.0 / 3.0;
 
+// The same set as a lattice descriptor, for the lattice-generic operators of
+// lattice_collision.hpp (the 2D kernel keeps its hand-expanded collision.hpp).
+struct D2Q9 {
+  static constexpr int kD = 2;
+  static constexpr int kQ = 9;
+  static constexpr double kCs2 = 1.0 / 3.0;
+  static constexpr std::array<std::array<int, 2>, kQ> kC = {
+      {{0, 0}, {1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 1}, {-1, 1}, {-1, -1}, {1, -1}}};
+  static constexpr std::array<double, kQ> kWeight = lbm::kWeight;
+  static constexpr int opposite(int i) { return kOpposite[i]; }
+};
+
 // f_eq_i = w_i rho [1 + 3 c.u + 4.5 (c.u)^2 - 1.5 u.u]
 inline double equilibrium(int i, double rho, double ux, double uy) {
   const double cu = kCx[i] * ux + kCy[i] * uy;

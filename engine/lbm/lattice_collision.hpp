@@ -1,0 +1,163 @@
+// Lattice-generic collision: BGK and regularized BGK with the closed-form
+// Smagorinsky LES and Guo forcing, for any second-order lattice descriptor L
+// (L::kD, L::kQ, L::kC, L::kWeight, L::kCs2 = 1/3; d3q19.hpp, d2q9.hpp).
+//
+// The same operators and the same Hermite form as collision.hpp (docs/method.md
+// section 3): every term is a second-order Hermite polynomial in c_i, so a
+// post-collision population is w_i [a + 3 c_i.J + 4.5 Q_i:S], Q_i = c_i c_i - I/3.
+// collision.hpp is D2Q9's hand-expanded copy of these formulas for the 2D
+// kernel's speed; tests/engine/lbm/lattice_collision_test.cpp checks that this
+// generic form, instantiated for D2Q9, gives its results to round-off.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "engine/lbm/collision.hpp"
+
+namespace pf::lbm {
+
+template <int kD>
+using Vector = std::array<double, kD>;
+template <int kD>
+using Tensor = std::array<std::array<double, kD>, kD>;  // symmetric, stored full
+
+// Density and (Guo half-force shifted) velocity u = sum c f / rho + g / 2.
+template <class L>
+struct Moments {
+  double rho;
+  double inv_rho;
+  Vector<L::kD> u;
+};
+
+template <class L>
+inline Moments<L> lattice_moments(const double (&f)[L::kQ], const Vector<L::kD>& accel) {
+  double rho = 0;
+  Vector<L::kD> j{};
+  for (int i = 0; i < L::kQ; ++i) {
+    rho += f[i];
+    for (int a = 0; a < L::kD; ++a) j[a] += L::kC[i][a] * f[i];
+  }
+  Moments<L> m{rho, 1.0 / rho, {}};
+  for (int a = 0; a < L::kD; ++a) m.u[a] = j[a] * m.inv_rho + 0.5 * accel[a];
+  return m;
+}
+
+// Pi_ab = sum_i c_ia c_ib f_i - rho (u_a u_b + c_s^2 delta_ab): the
+// equilibrium's second moment is exactly rho (u u + c_s^2 I) on these lattices.
+template <class L>
+inline Tensor<L::kD> lattice_stress_neq(const double (&f)[L::kQ], const Moments<L>& m) {
+  Tensor<L::kD> pi{};
+  for (int i = 0; i < L::kQ; ++i)
+    for (int a = 0; a < L::kD; ++a)
+      for (int b = a; b < L::kD; ++b) pi[a][b] += L::kC[i][a] * L::kC[i][b] * f[i];
+  for (int a = 0; a < L::kD; ++a) {
+    for (int b = a; b < L::kD; ++b) {
+      pi[a][b] -= m.rho * (m.u[a] * m.u[b] + (a == b ? L::kCs2 : 0.0));
+      pi[b][a] = pi[a][b];
+    }
+  }
+  return pi;
+}
+
+// The closed-form Smagorinsky relaxation of collision.hpp (Hou et al. 1996):
+// tau* = (tau0 + sqrt(tau0^2 + 18 C_s^2 sqrt(2 Pi:Pi) / rho)) / 2, with
+// les_coefficient = 18 C_s^2; the formula holds on any lattice with c_s^2 = 1/3.
+template <int kD>
+inline LesRelaxation lattice_smagorinsky_relaxation(double tau0, double les_coefficient,
+                                                    const Tensor<kD>& pi, double inv_rho) {
+  double pi_pi = 0;
+  for (int a = 0; a < kD; ++a)
+    for (int b = 0; b < kD; ++b) pi_pi += pi[a][b] * pi[a][b];
+  const double twice_tau =
+      tau0 + std::sqrt(tau0 * tau0 + les_coefficient * std::sqrt(2.0 * pi_pi) * inv_rho);
+  return {0.5 * twice_tau, 2.0 / twice_tau};
+}
+
+// f_i = keep f_i + w_i [a + 3 c_i.J + 4.5 (c_i c_i - I/3):S] for every direction.
+template <class L>
+inline void lattice_hermite_populations(double (&f)[L::kQ], double keep, double a,
+                                        const Vector<L::kD>& j, const Tensor<L::kD>& s) {
+  double trace = 0;
+  for (int d = 0; d < L::kD; ++d) trace += s[d][d];
+  for (int i = 0; i < L::kQ; ++i) {
+    double cj = 0, ccs = 0;
+    for (int d = 0; d < L::kD; ++d) {
+      cj += L::kC[i][d] * j[d];
+      for (int e = 0; e < L::kD; ++e) ccs += L::kC[i][d] * L::kC[i][e] * s[d][e];
+    }
+    f[i] = keep * f[i] + L::kWeight[i] * (a + 3.0 * cj + 4.5 * (ccs - L::kCs2 * trace));
+  }
+}
+
+// What a collision leaves besides the populations.
+template <class L>
+struct LatticeCollided {
+  double rho;
+  Vector<L::kD> u;  // with the Guo half-force shift
+  double tau;       // tau* with LES, tau0 without
+};
+
+// Collides one cell in place, exactly as collide_cell() of collision.hpp:
+//   regularized: f_i = f_eq_i + (1 - omega) f_neq_i^(2) + (1 - omega/2) S_i
+//   BGK:         f_i = (1 - omega) f_i + omega f_eq_i + (1 - omega/2) S_i
+// accel is the body-force acceleration, les_coefficient = 18 C_s^2.
+template <class L, CollisionOperator kOp, bool kLes, bool kForce>
+inline LatticeCollided<L> lattice_collide(double (&f)[L::kQ], const RowRelaxation& relaxation,
+                                          double les_coefficient, const Vector<L::kD>& accel) {
+  constexpr int kD = L::kD;
+  Vector<kD> g{};
+  if constexpr (kForce) g = accel;
+  const Moments<L> m = lattice_moments<L>(f, g);
+  double omega = relaxation.omega0;
+  double tau = relaxation.tau0;
+  Tensor<kD> pi{};
+  if constexpr (kLes || kOp == CollisionOperator::kRegularized) pi = lattice_stress_neq<L>(f, m);
+  if constexpr (kLes) {
+    const LesRelaxation les = lattice_smagorinsky_relaxation<kD>(relaxation.tau0, les_coefficient,
+                                                                 pi, m.inv_rho);
+    tau = les.tau;
+    omega = les.omega;
+  }
+  // Guo's source: first moment F = rho g, second moment u F + F u, weighted (1 - omega/2).
+  const double source = kForce ? 1.0 - 0.5 * omega : 0.0;
+  Vector<kD> j{}, force{};
+  for (int a = 0; a < kD; ++a) {
+    j[a] = m.rho * m.u[a];
+    force[a] = source * m.rho * g[a];
+  }
+  Tensor<kD> s{};
+  Vector<kD> first{};
+  if constexpr (kOp == CollisionOperator::kRegularized) {
+    // As in collision.hpp: the first-order part -F/2 of f - f_eq(u) is kept, not projected away.
+    const double keep = 1.0 - omega;
+    const double half_force = kForce ? 0.5 * keep : 0.0;
+    for (int a = 0; a < kD; ++a) {
+      first[a] = j[a] - half_force * m.rho * g[a] + force[a];
+      for (int b = 0; b < kD; ++b)
+        s[a][b] = m.u[a] * j[b] + keep * pi[a][b] + m.u[a] * force[b] + m.u[b] * force[a];
+    }
+    lattice_hermite_populations<L>(f, 0.0, m.rho, first, s);
+  } else {
+    for (int a = 0; a < kD; ++a) {
+      first[a] = omega * j[a] + force[a];
+      for (int b = 0; b < kD; ++b)
+        s[a][b] = omega * m.u[a] * j[b] + m.u[a] * force[b] + m.u[b] * force[a];
+    }
+    lattice_hermite_populations<L>(f, 1.0 - omega, omega * m.rho, first, s);
+  }
+  return {m.rho, m.u, tau};
+}
+
+// f_eq_i = w_i rho [1 + 3 c.u + 4.5 (c.u)^2 - 1.5 u.u]
+template <class L>
+inline double lattice_equilibrium(int i, double rho, const Vector<L::kD>& u) {
+  double cu = 0, uu = 0;
+  for (int a = 0; a < L::kD; ++a) {
+    cu += L::kC[i][a] * u[a];
+    uu += u[a] * u[a];
+  }
+  return L::kWeight[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * uu);
+}
+
+}  // namespace pf::lbm

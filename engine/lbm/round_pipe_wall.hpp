@@ -1,0 +1,42 @@
+// The round pipe's wall on the Cartesian lattice (docs/method.md section 9):
+// which cross-section cells are fluid, and for every fluid cell the links that
+// cross the circle, with the fraction q of the link on the fluid side, for
+// interpolated bounce-back (Bouzidi, Firdaouss & Lallemand 2001).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/lbm/d3q19.hpp"
+
+namespace pf::lbm {
+
+// The cross-section of an n x n lattice (y, z): the pipe axis runs along x
+// through (n/2, n/2); cell (j, k) has its centre at (j + 1/2, k + 1/2).
+struct PipeCrossSection {
+  int n = 0;            // cells along y and along z
+  double radius = 0;    // R in lattice units
+  double centre = 0;    // n / 2
+
+  bool is_fluid(int j, int k) const;
+  // Distance of the centre of (j, k) from the axis.
+  double radial_distance(int j, int k) const;
+};
+
+// The cross-section for a pipe of diameter D (lattice units): n = ceil(D) + 2,
+// so that one layer of solid cells surrounds the circle on every side and every
+// fluid cell's neighbours exist.
+PipeCrossSection round_pipe_cross_section(double diameter);
+
+// One link from fluid cell (j, k) in direction `outgoing` that ends inside the
+// wall: the wall crosses it at the fraction q in (0, 1] of its length.
+struct WallLink {
+  int j = 0, k = 0;
+  int outgoing = 0;  // D3Q19 direction from the fluid cell towards the wall
+  double q = 0;
+};
+
+// Every such link of every fluid cell, ordered by (k, j, direction).
+std::vector<WallLink> wall_links(const PipeCrossSection& section);
+
+}  // namespace pf::lbm

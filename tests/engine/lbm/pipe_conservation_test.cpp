@@ -1,0 +1,64 @@
+// Mass in the round pipe over 10 000 steps of a perturbed, forced flow with
+// the LES on (issue 13: conserved to 1e-10). Reference: bulk collision,
+// streaming and half-way bounce-back conserve sum f exactly, and the mass
+// correction of the interpolated wall (pipe_fluid_solver.hpp) returns each
+// link's gain against half-way bounce-back, so only round-off (about 1e-16 per
+// cell and step) may change the total: relative drift below 1e-10. Without the
+// correction the interpolated wall does change the mass, which the second test
+// shows (drift above 1e-10), so the first cannot pass by accident.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "engine/lbm/pipe_fluid_solver.hpp"
+
+namespace pf::lbm {
+namespace {
+
+double relative_mass_drift(bool conserve_mass) {
+  PipeLatticeParameters lattice;
+  lattice.nx = 6;
+  lattice.diameter = 9.3;
+  lattice.conserve_mass = conserve_mass;
+  CollisionParameters collision;
+  collision.op = CollisionOperator::kRegularized;
+  collision.tau0 = 0.55;
+  collision.smagorinsky_constant = 0.14;
+  PipeFluidSolver solver(lattice, collision);
+  const std::size_t cells = solver.cells();
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> noise(-0.01, 0.01);
+  std::vector<double> rho(cells), ux(cells), uy(cells), uz(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    rho[c] = 1.0 + noise(rng);
+    ux[c] = 0.03 + noise(rng);
+    uy[c] = noise(rng);
+    uz[c] = noise(rng);
+  }
+  solver.initialize_equilibrium(rho, ux, uy, uz);
+  solver.set_body_acceleration({2e-5, 0, 0});
+  double mass0 = 0, mass = 0;
+  for (int s = 0; s < 10000; ++s) {
+    const PipeStepTotals t = solver.step();
+    if (s == 0) mass0 = t.mass;
+    mass = t.mass;
+  }
+  return std::abs(mass / mass0 - 1.0);
+}
+
+TEST(PipeConservation, MassConservedOver10000Steps) {
+  const double drift = relative_mass_drift(true);
+  std::printf("relative mass drift with the correction: %.3e\n", drift);
+  EXPECT_LT(drift, 1e-10);
+}
+
+TEST(PipeConservation, InterpolatedWallWithoutCorrectionLeaks) {
+  const double drift = relative_mass_drift(false);
+  std::printf("relative mass drift without the correction: %.3e\n", drift);
+  EXPECT_GT(drift, 1e-10);
+}
+
+}  // namespace
+}  // namespace pf::lbm
