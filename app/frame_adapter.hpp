@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "engine/sim/pipe_simulation.hpp"
 #include "engine/sim/simulation.hpp"
 #include "render/frame_data.hpp"
 
@@ -14,10 +15,17 @@ class FrameAdapter {
   explicit FrameAdapter(std::string scene_name) : scene_name_(std::move(scene_name)) {}
   // The returned frame refers to this adapter's buffers until the next call.
   const render::FrameData& frame(sim::Simulation& simulation);
+  // A 3D pipe run: its vertical mid-plane through the axis (pipe_mid_plane.hpp).
+  const render::FrameData& frame(sim::PipeSimulation& simulation);
 
  private:
+  // The fluid of an nx x ny plane in SI units, with the frame's title fields.
+  void fill_fluid(const lbm::MacroscopicFields& m, const UnitConverter& u, int nx, int ny,
+                  double time_s, double flow_velocity_m_s);
+
   std::string scene_name_;
   std::vector<double> ux_m_s_, uy_m_s_, density_kg_m3_;
+  lbm::MacroscopicFields plane_;
   render::FrameData frame_;
 };
 

@@ -16,6 +16,7 @@
 #include "app/atomic_file.hpp"
 #include "app/drawing.hpp"
 #include "app/frame_adapter.hpp"
+#include "app/pipe_run.hpp"
 #include "app/progress_reporter.hpp"
 #include "app/run_recorders.hpp"
 #include "app/run_summary.hpp"
@@ -160,6 +161,7 @@ int run_command(const RunRequest& request) {
     fmt::print(stderr, "error: cannot create output folder {}: {}\n", out_dir, ec.message());
     return 1;
   }
+  if (scene.simulation.geometry == sim::Geometry::kPipe3d) return run_pipe3d(scene, out_dir, request);
 
   std::unique_ptr<sim::Simulation> simulation;
   try {
@@ -247,10 +249,7 @@ int run_command(const RunRequest& request) {
   } catch (const std::exception& e) {
     // The last good checkpoint (if any) stays as it was: nothing is written
     // from a state that failed.
-    status = RunStatus::kFailed;
-    error = e.what();
-    exit_code = 1;
-    fmt::print(stderr, "\nerror: {}\n", error);
+    mark_failed(e, status, error, exit_code);
   }
   // Close the video first: whatever happened above, what was written stays playable.
   long frames = 0;

@@ -20,6 +20,7 @@ nlohmann::json scene_to_json(const Scene& s) {
   const sim::SimulationConfig& c = s.simulation;
   nlohmann::json j;
   j["name"] = s.name;
+  j["geometry"] = c.geometry == sim::Geometry::kPipe3d ? "pipe3d" : "channel2d";
   j["pipe"] = {{"length_m", c.pipe.length_m},
                {"diameter_m", c.pipe.diameter_m},
                {"ends", c.pipe.ends == sim::PipeEnds::kWalls ? "walls" : "periodic"}};

@@ -10,7 +10,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/system_memory.hpp"
 #include "app/yaml_reader.hpp"
+#include "engine/lbm/initial_profile.hpp"
+#include "engine/lbm/pipe_profile.hpp"
+#include "engine/sim/pipe_simulation.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace pf::app {
@@ -89,7 +93,10 @@ void read_lattice(MapReader r, sim::LatticeConfig& lattice) {
   lattice.thickness_m = r.number("thickness_m", lattice.dx_m, positive("m"));
 }
 
-void read_fluid(MapReader r, sim::FluidConfig& fluid) {
+// The 3D pipe has no near-wall model yet (docs/method.md section 9): its default is none.
+void read_fluid(MapReader r, sim::FluidConfig& fluid, sim::Geometry geometry) {
+  const bool pipe3d = geometry == sim::Geometry::kPipe3d;
+  if (pipe3d) fluid.wall_model = lbm::WallModel::kNone;
   fluid.density_kg_m3 = r.number("density_kg_m3", fluid.density_kg_m3, positive("kg/m^3"));
   fluid.viscosity_m2_s = r.number("viscosity_m2_s", fluid.viscosity_m2_s, positive("m^2/s"));
   fluid.collision = static_cast<lbm::CollisionOperator>(
@@ -98,6 +105,8 @@ void read_fluid(MapReader r, sim::FluidConfig& fluid) {
       r.number("smagorinsky_constant", fluid.smagorinsky_constant, between(0.0, 1.0, ""));
   fluid.wall_model = static_cast<lbm::WallModel>(
       r.choice("wall_model", {"none", "mixing_length"}, static_cast<int>(fluid.wall_model)));
+  if (pipe3d && fluid.wall_model != lbm::WallModel::kNone)
+    r.problem("wall_model", "geometry pipe3d has no near-wall model yet: expected none");
 }
 
 void read_initial_flow(MapReader r, sim::InitialFlowConfig& flow) {
@@ -223,8 +232,29 @@ void check_particles(MapReader& root, const Scene& s) {
   for (const std::string& message : sim::validate_particles(c)) root.problem("particles", message);
 }
 
+// What geometry: pipe3d does not carry yet, and whether its lattice fits in memory.
+void check_pipe3d(MapReader& root, const Scene& s) {
+  const sim::SimulationConfig& c = s.simulation;
+  const sim::ParticlesConfig& p = c.particles;
+  if (p.layout == sim::ParticleLayout::kExplicit ? !p.disks.empty() : p.count > 0)
+    root.problem("particles", "geometry pipe3d carries water only (spheres come with the 3D pipe's "
+                              "part 2): set particles.count: 0, or geometry: channel2d");
+  if (c.pipe.ends == sim::PipeEnds::kWalls)
+    root.problem("pipe", "geometry pipe3d is periodic along the axis: expected pipe.ends: periodic");
+  const sim::PipeLatticeSize size = sim::pipe_lattice_size(c);
+  const double available = available_memory_bytes();
+  if (size.bytes > available)
+    root.problem("lattice",
+                 fmt::format("dx_m = {} gives a {} x {} x {} D3Q19 lattice ({:.3g} cells) that needs "
+                             "{:.0f} bytes ({:.2f} GiB); this machine has {:.0f} bytes ({:.2f} GiB) "
+                             "available — raise lattice.dx_m or shorten pipe.length_m",
+                             c.lattice.dx_m, size.nx, size.n, size.n, static_cast<double>(size.cells),
+                             size.bytes, size.bytes / (1 << 30), available, available / (1 << 30)));
+}
+
 void check_consistency(MapReader& root, const Scene& s) {
   const sim::SimulationConfig& c = s.simulation;
+  const bool pipe3d = c.geometry == sim::Geometry::kPipe3d;
   const double dx = c.lattice.dx_m, dt = c.lattice.dt_s;
   if (c.pipe.diameter_m / dx < 4)
     root.problem("lattice", fmt::format("dx_m = {} gives {:.1f} cells across the pipe; need at least 4",
@@ -233,15 +263,16 @@ void check_consistency(MapReader& root, const Scene& s) {
     root.problem("lattice", fmt::format("dx_m = {} gives {:.1f} cells along the pipe; need at least 4",
                                         dx, c.pipe.length_m / dx));
   const double cells = (c.pipe.length_m / dx) * (c.pipe.diameter_m / dx);
-  if (cells > kMaxLatticeCells)
+  if (pipe3d) check_pipe3d(root, s);
+  if (!pipe3d && cells > kMaxLatticeCells)
     root.problem("lattice", fmt::format("dx_m = {} gives {:.3g} lattice cells; at most {:.3g} "
                                         "(about {} GB of populations)",
                                         dx, cells, kMaxLatticeCells,
                                         static_cast<int>(kMaxLatticeCells * kBytesPerCell / 1e9)));
-  const double peak = c.initial_flow.velocity_is_bulk
-                          ? c.initial_flow.velocity_m_s * (c.initial_flow.exponent + 1) /
-                                c.initial_flow.exponent
-                          : c.initial_flow.velocity_m_s;
+  const double n = c.initial_flow.exponent;
+  const double bulk_ratio = pipe3d ? lbm::pipe_power_law_bulk_ratio(n) : lbm::power_law_bulk_ratio(n);
+  const double peak = c.initial_flow.velocity_is_bulk ? c.initial_flow.velocity_m_s / bulk_ratio
+                                                      : c.initial_flow.velocity_m_s;
   const double mach = std::max(peak, c.drive.target_bulk_velocity_m_s) * dt / dx * std::sqrt(3.0);
   if (mach > kMaxLatticeMach)
     root.problem("initial_flow",
@@ -251,7 +282,7 @@ void check_consistency(MapReader& root, const Scene& s) {
   if (!(s.output.interval_s >= dt))
     root.problem("output", fmt::format("output.interval_s = {} is shorter than one step ({} s)",
                                        s.output.interval_s, dt));
-  check_particles(root, s);
+  if (!pipe3d) check_particles(root, s);
 }
 
 Scene read_scene(YAML::Node root, const std::string& file, const std::vector<SceneOverride>& overrides) {
@@ -267,9 +298,11 @@ Scene read_scene(YAML::Node root, const std::string& file, const std::vector<Sce
     scene.name = r.text("name", std::filesystem::path(file).stem().string());
     check_name(r, scene.name);
     r.text("description", "");
+    scene.simulation.geometry =
+        static_cast<sim::Geometry>(r.choice("geometry", {"channel2d", "pipe3d"}, 0));
     read_pipe(r.section("pipe"), scene.simulation.pipe);
     read_lattice(r.section("lattice"), scene.simulation.lattice);
-    read_fluid(r.section("fluid"), scene.simulation.fluid);
+    read_fluid(r.section("fluid"), scene.simulation.fluid, scene.simulation.geometry);
     read_initial_flow(r.section("initial_flow"), scene.simulation.initial_flow);
     read_drive(r.section("drive"), scene.simulation.drive);
     read_particles(r.section("particles"), scene.simulation.particles);

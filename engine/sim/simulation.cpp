@@ -9,33 +9,17 @@
 #include "engine/dem/placement.hpp"
 #include "engine/lbm/initial_profile.hpp"
 #include "engine/lbm/numerical_blowup.hpp"
+#include "engine/sim/lattice_parameters.hpp"
 
 namespace pf::sim {
 
 namespace {
-
-lbm::CollisionParameters collision_parameters(const SimulationConfig& c, const UnitConverter& u) {
-  lbm::CollisionParameters p;
-  p.op = c.fluid.collision;
-  p.tau0 = 3.0 * u.viscosity_to_lattice(c.fluid.viscosity_m2_s) + 0.5;
-  p.smagorinsky_constant = c.fluid.smagorinsky_constant;
-  return p;
-}
 
 // The wall model replaces the no-slip walls by slip walls that take its stress.
 lbm::BoundaryY fluid_boundary(const SimulationConfig& c) {
   const bool modelled = c.fluid.wall_model == lbm::WallModel::kMixingLength;
   return modelled && c.boundary_y == lbm::BoundaryY::kWalls ? lbm::BoundaryY::kSlipWalls
                                                              : c.boundary_y;
-}
-
-lbm::DriveParameters drive_parameters(const DriveConfig& d, const UnitConverter& u) {
-  lbm::DriveParameters p;
-  p.mode = d.mode;
-  p.acceleration = u.acceleration_to_lattice(d.acceleration_m_s2);
-  p.target_bulk_velocity = u.velocity_to_lattice(d.target_bulk_velocity_m_s);
-  p.response_steps = u.time_to_lattice(d.response_time_s);
-  return p;
 }
 
 }  // namespace
@@ -136,8 +120,8 @@ Simulation::Simulation(const SimulationConfig& config)
   profile.exponent = init.exponent;
   profile.perturbation = init.perturbation;
   profile.seed = init.seed;
-  const double v = units_.velocity_to_lattice(init.velocity_m_s);
-  profile.centreline_velocity = init.velocity_is_bulk ? v / lbm::power_law_bulk_ratio(init.exponent) : v;
+  profile.centreline_velocity =
+      initial_centreline_velocity(init, units_, lbm::power_law_bulk_ratio(init.exponent));
   lbm::power_law_fields(profile, fluid_.nx(), fluid_.ny(), macroscopic_);
 
   if (closed_box()) {

@@ -87,7 +87,12 @@ struct ParticlesConfig {
   double saltation_threshold_diameters = 0.1;  // h_s / d (docs/method.md section 7)
 };
 
+// The 2D channel (D2Q9, the study's slab between two plates) or the 3D round
+// pipe (D3Q19, docs/method.md section 9).
+enum class Geometry { kChannel2d, kPipe3d };
+
 struct SimulationConfig {
+  Geometry geometry = Geometry::kChannel2d;
   PipeConfig pipe;
   LatticeConfig lattice;
   FluidConfig fluid;

@@ -45,4 +45,11 @@ inline std::string read_text(const std::string& path) {
   return s.str();
 }
 
+inline int count_lines(const std::string& path) {
+  std::ifstream in(path);
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  return lines;
+}
+
 }  // namespace pf::app::testing

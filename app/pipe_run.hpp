@@ -1,0 +1,16 @@
+// `pipeflow run` of a 3D pipe scene (geometry: pipe3d): the same outputs as a
+// 2D run (flow.csv, summary.json, mid-plane frames and the MP4), without
+// particles, checkpoints or resume for now.
+#pragma once
+
+#include <string>
+
+#include "app/run_command.hpp"
+#include "app/scene.hpp"
+
+namespace pf::app {
+
+// The process exit code, as run_command's.
+int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest& request);
+
+}  // namespace pf::app

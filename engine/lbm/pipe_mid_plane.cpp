@@ -1,0 +1,32 @@
+// The axial mid-plane (see pipe_mid_plane.hpp).
+#include "engine/lbm/pipe_mid_plane.hpp"
+
+namespace pf::lbm {
+
+void axial_mid_plane(const PipeFluidSolver& solver, const PipeMacroscopic& fields,
+                     MacroscopicFields& plane) {
+  const int nx = solver.nx(), n = solver.n(), rows = n - 2;
+  const std::size_t cells = std::size_t(nx) * rows;
+  plane.rho.assign(cells, 0.0);
+  plane.ux.assign(cells, 0.0);
+  plane.uy.assign(cells, 0.0);
+  const int k_low = n % 2 == 0 ? n / 2 - 1 : (n - 1) / 2;
+  const int k_high = n % 2 == 0 ? n / 2 : k_low;
+  for (int r = 0; r < rows; ++r) {
+    const int j = r + 1;
+    int layers = 0;
+    for (int k = k_low; k <= k_high; ++k) layers += solver.is_fluid(j, k) ? 1 : 0;
+    if (layers == 0) continue;
+    for (int k = k_low; k <= k_high; ++k) {
+      if (!solver.is_fluid(j, k)) continue;
+      for (int x = 0; x < nx; ++x) {
+        const std::size_t c = solver.current().index(x, j, k), p = std::size_t(r) * nx + x;
+        plane.rho[p] += fields.rho[c] / layers;
+        plane.ux[p] += fields.ux[c] / layers;
+        plane.uy[p] += fields.uy[c] / layers;
+      }
+    }
+  }
+}
+
+}  // namespace pf::lbm

@@ -1,0 +1,120 @@
+// The 3D pipe's time loop (see pipe_simulation.hpp).
+#include "engine/sim/pipe_simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "engine/lbm/numerical_blowup.hpp"
+#include "engine/lbm/pipe_profile.hpp"
+#include "engine/sim/lattice_parameters.hpp"
+
+namespace pf::sim {
+
+namespace {
+
+lbm::PipeLatticeParameters pipe_lattice(const SimulationConfig& c) {
+  lbm::PipeLatticeParameters p;
+  p.nx = lattice_cells(c.pipe.length_m, c.lattice.dx_m);
+  p.boundary = lbm::CrossSectionBoundary::kRoundPipe;
+  p.diameter = c.pipe.diameter_m / c.lattice.dx_m;
+  return p;
+}
+
+}  // namespace
+
+UnitConverter pipe_units(const SimulationConfig& c) {
+  return UnitConverter(c.lattice.dx_m, c.lattice.dt_s, c.fluid.density_kg_m3, c.lattice.dx_m);
+}
+
+PipeLatticeSize pipe_lattice_size(const SimulationConfig& config) {
+  const lbm::PipeLatticeParameters p = pipe_lattice(config);
+  PipeLatticeSize s;
+  s.nx = p.nx;
+  s.diameter = p.diameter;
+  s.n = lbm::round_pipe_cross_section(p.diameter).n;
+  s.cells = static_cast<std::size_t>(s.nx) * s.n * s.n;
+  constexpr double kDoublesPerCell = 2 * lbm::D3Q19::kQ + 4;
+  s.bytes = static_cast<double>(s.cells) * kDoublesPerCell * sizeof(double);
+  return s;
+}
+
+PipeSimulation::PipeSimulation(const SimulationConfig& config)
+    : config_(config),
+      units_(pipe_units(config)),
+      fluid_(pipe_lattice(config), collision_parameters(config, units_)),
+      drive_(drive_parameters(config.drive, units_)) {
+  const InitialFlowConfig& init = config.initial_flow;
+  lbm::PowerLawProfile profile;
+  profile.exponent = init.exponent;
+  profile.perturbation = init.perturbation;
+  profile.seed = init.seed;
+  profile.centreline_velocity =
+      initial_centreline_velocity(init, units_, lbm::pipe_power_law_bulk_ratio(init.exponent));
+  lbm::pipe_power_law_fields(profile, fluid_, macroscopic_);
+  fluid_.initialize_equilibrium(macroscopic_.rho, macroscopic_.ux, macroscopic_.uy, macroscopic_.uz);
+  double sum_ux = 0;
+  for (double u : macroscopic_.ux) sum_ux += u;  // solid cells hold 0
+  last_bulk_velocity_ = sum_ux / static_cast<double>(fluid_.fluid_cells());
+}
+
+void PipeSimulation::step() {
+  fluid_.set_body_acceleration({drive_.update(last_bulk_velocity_), 0.0, 0.0});
+  lbm::PipeStepTotals totals;
+  {
+    ScopedPhase timed(timers_, Phase::kFluid);
+    totals = fluid_.step();
+  }
+  check_fluid(totals);
+  last_bulk_velocity_ = totals.momentum[0] / totals.mass;
+  ++step_count_;
+}
+
+void PipeSimulation::check_fluid(const lbm::PipeStepTotals& totals) const {
+  const lbm::FluidStepTotals as_2d{totals.mass, totals.momentum[0],
+                                   totals.momentum[1] + totals.momentum[2], totals.max_speed2};
+  const double cells = static_cast<double>(fluid_.fluid_cells());
+  if (lbm::totals_are_sane(as_2d, cells, config_.sane_range)) return;
+  std::ostringstream msg;
+  msg << "numerical blow-up at step " << step_count_ + 1 << " (t = " << time_s()
+      << " s) in the 3D pipe: mean density " << totals.mass / cells << ", largest speed "
+      << std::sqrt(totals.max_speed2) << " (lattice units; sane: density "
+      << config_.sane_range.min_density << ".." << config_.sane_range.max_density << ", speed < "
+      << config_.sane_range.max_speed << "), tau0 = " << fluid_.collision().tau0
+      << ". Likely causes: lattice Mach number too high (raise the resolution or lower dt), tau0 "
+         "too close to 1/2 without enough LES (raise the Smagorinsky constant or use the "
+         "regularized operator)";
+  throw lbm::NumericalBlowup(msg.str(), step_count_ + 1, -1, -1);
+}
+
+const lbm::PipeMacroscopic& PipeSimulation::macroscopic() {
+  if (macroscopic_step_ == step_count_) return macroscopic_;
+  ScopedPhase timed(timers_, Phase::kDiagnostics);
+  fluid_.compute_macroscopic(macroscopic_);
+  macroscopic_step_ = step_count_;
+  return macroscopic_;
+}
+
+FlowSample PipeSimulation::sample() {
+  const lbm::PipeMacroscopic& m = macroscopic();
+  double sum_ux = 0, max_u2 = 0, energy = 0, mass = 0;
+  for (std::size_t c = 0; c < m.rho.size(); ++c) {
+    const double u2 = m.ux[c] * m.ux[c] + m.uy[c] * m.uy[c] + m.uz[c] * m.uz[c];
+    sum_ux += m.ux[c];
+    max_u2 = std::max(max_u2, u2);
+    energy += 0.5 * m.rho[c] * u2;
+    mass += m.rho[c];
+  }
+  FlowSample s;
+  s.time_s = time_s();
+  s.bulk_velocity_m_s = units_.velocity_to_si(sum_ux / static_cast<double>(fluid_.fluid_cells()));
+  s.max_velocity_m_s = units_.velocity_to_si(std::sqrt(max_u2));
+  s.kinetic_energy_J = units_.energy_to_si(energy);
+  s.mass_kg = units_.mass_to_si(mass);
+  const double rho = config_.fluid.density_kg_m3;
+  s.drive_acceleration_m_s2 = units_.acceleration_to_si(fluid_.body_acceleration()[0]);
+  s.pressure_gradient_Pa_m = -rho * s.drive_acceleration_m_s2;
+  s.drive_wall_shear_Pa = 0.25 * rho * s.drive_acceleration_m_s2 * config_.pipe.diameter_m;
+  return s;
+}
+
+}  // namespace pf::sim

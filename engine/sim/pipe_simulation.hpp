@@ -1,0 +1,71 @@
+// PipeSimulation: the engine state of one 3D pipe run (geometry: pipe3d) and
+// its time step: the D3Q19 fluid in the round pipe with the 2D run's pump,
+// initial profile and flow diagnostics (docs/method.md section 9). Water only:
+// the spheres come with the issue "The 3D pipe, part 2".
+#pragma once
+
+#include <cstddef>
+
+#include "engine/core/units.hpp"
+#include "engine/lbm/body_force_drive.hpp"
+#include "engine/lbm/pipe_fluid_solver.hpp"
+#include "engine/sim/phase_timers.hpp"
+#include "engine/sim/simulation.hpp"
+#include "engine/sim/simulation_config.hpp"
+
+namespace pf::sim {
+
+// The lattice a pipe3d configuration asks for and the memory it takes.
+struct PipeLatticeSize {
+  int nx = 0;              // cells along the axis
+  int n = 0;               // cells along y and z (the circle plus one solid layer each side)
+  double diameter = 0;     // D / dx
+  std::size_t cells = 0;   // nx n^2
+  // Two population lattices of 19 doubles per cell plus the output pass's
+  // four macroscopic fields (PipeMacroscopic).
+  double bytes = 0;
+};
+PipeLatticeSize pipe_lattice_size(const SimulationConfig& config);
+
+// The 3D lattice has no slab: a lattice cell is dx^3, so the converter's
+// thickness (lattice.thickness_m, 2D only) is dx.
+UnitConverter pipe_units(const SimulationConfig& config);
+
+class PipeSimulation {
+ public:
+  explicit PipeSimulation(const SimulationConfig& config);
+
+  // One step: the pump's acceleration from the last bulk velocity, then the fused stream-collide.
+  void step();
+
+  long step_count() const { return step_count_; }
+  double time_s() const { return units_.time_to_si(static_cast<double>(step_count_)); }
+  const SimulationConfig& config() const { return config_; }
+  const UnitConverter& units() const { return units_; }
+  const lbm::PipeFluidSolver& fluid() const { return fluid_; }
+  const lbm::BodyForceDrive& drive() const { return drive_; }
+  const PhaseTimers& timers() const { return timers_; }
+  double last_bulk_velocity() const { return last_bulk_velocity_; }
+
+  // Macroscopic fields in lattice units, computed once per step on demand.
+  const lbm::PipeMacroscopic& macroscopic();
+  // Bulk velocity is the mean u_x over the fluid cells (the area mean of the
+  // cross-section); the drive's wall shear is rho a D / 4 by the force balance
+  // on the pipe's fluid.
+  FlowSample sample();
+
+ private:
+  void check_fluid(const lbm::PipeStepTotals& totals) const;
+
+  SimulationConfig config_;
+  UnitConverter units_;
+  lbm::PipeFluidSolver fluid_;
+  lbm::BodyForceDrive drive_;
+  lbm::PipeMacroscopic macroscopic_;
+  long macroscopic_step_ = -1;
+  double last_bulk_velocity_ = 0;
+  long step_count_ = 0;
+  PhaseTimers timers_;
+};
+
+}  // namespace pf::sim

@@ -1,0 +1,79 @@
+// `pipeflow check` and `pipeflow run` of a 3D pipe scene (geometry: pipe3d):
+// the run writes flow.csv and summary.json with the D3Q19 lattice's size;
+// check states the memory a scene needs and refuses one that would not fit
+// (the bytes are 2 x 19 + 4 doubles per lattice cell: pipe_simulation.hpp),
+// and what pipe3d does not carry yet is refused with the key named.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/app/cli_runner.hpp"
+
+namespace pf::app {
+namespace {
+
+using testing::read_text;
+using testing::run_pipeflow;
+using testing::write_temp_file;
+
+// 10 cells along the axis, 8 across (a 10 x 10 x 10 lattice with the solid layers).
+constexpr const char* kSmallPipe = R"(name: small-pipe3d
+geometry: pipe3d
+pipe: {length_m: 0.02, diameter_m: 0.016}
+lattice: {dx_m: 0.002, dt_s: 1.0e-4}
+initial_flow: {velocity_m_s: 0.5, velocity_is: bulk}
+drive: {mode: bulk_velocity, target_bulk_velocity_m_s: 0.5}
+run: {duration_s: 0.002, threads: 1}
+output: {interval_s: 0.0005, png_frames: false, video: false}
+)";
+
+TEST(CliPipe3d, RunWritesFlowCsvAndSummary) {
+  const std::string scene = write_temp_file("small_pipe3d.yaml", kSmallPipe);
+  const std::string out = scene + ".run";
+  const auto r = run_pipeflow("run " + scene + " --quiet --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  EXPECT_EQ(summary["status"], "completed");
+  EXPECT_EQ(summary["scene"]["geometry"], "pipe3d");
+  EXPECT_EQ(summary["lattice"]["velocity_set"], "D3Q19");
+  EXPECT_EQ(summary["lattice"]["nx"], 10);
+  EXPECT_EQ(summary["lattice"]["ny"], 10);
+  EXPECT_EQ(summary["steps"], 20);
+  EXPECT_GT(summary["flow"]["bulk_velocity_m_s"].get<double>(), 0.0);
+  EXPECT_EQ(testing::count_lines(out + "/flow.csv"), 6);  // t = 0, 0.5, 1, 1.5, 2 ms and the header
+}
+
+TEST(CliPipe3d, CheckStatesTheMemoryNeeded) {
+  const std::string scene = write_temp_file("check_pipe3d.yaml", kSmallPipe);
+  const auto r = run_pipeflow("check " + scene);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // 10^3 cells x 42 doubles x 8 bytes.
+  EXPECT_NE(r.output.find("10 x 10 x 10 D3Q19 lattice"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("336000 bytes"), std::string::npos) << r.output;
+}
+
+TEST(CliPipe3d, CheckRefusesALatticeThatDoesNotFitInMemory) {
+  // dx = 20 um: 1000 x 802 x 802 cells need 2.16e11 bytes, beyond the machines this runs
+  // on; dt is lowered with dx so that only the memory is wrong.
+  const std::string scene = write_temp_file("huge_pipe3d.yaml", kSmallPipe);
+  const auto r = run_pipeflow("check " + scene + " --set lattice.dx_m=2e-5 --set lattice.dt_s=1e-6");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("lattice: dx_m = 2e-05 gives a 1000 x 802 x 802 D3Q19 lattice"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("216116544000 bytes"), std::string::npos) << r.output;
+}
+
+TEST(CliPipe3d, RefusesParticlesAndTheWallModel) {
+  const std::string scene = write_temp_file("particles_pipe3d.yaml", kSmallPipe);
+  auto r = run_pipeflow("check " + scene + " --set particles.count=2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("geometry pipe3d carries water only"), std::string::npos) << r.output;
+  r = run_pipeflow("check " + scene + " --set fluid.wall_model=mixing_length");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("no near-wall model yet"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace pf::app
