@@ -113,6 +113,50 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
   return result;
 }
 
+// The D3Q19 pipe kernel against the copy of its 19 arrays, MLUPS over fluid cells
+// (the kernel updates only those) and over all cells (the copy's).
+nlohmann::json bench_pipe3d(const BenchRequest& request, const std::vector<int>& threads) {
+  nlohmann::json rows = nlohmann::json::array();
+  if (!request.json && !request.pipe_diameters.empty())
+    fmt::print("{:>15} {:>7} {:>16} {:>9} {:>12} {:>10}\n", "D3Q19 pipe", "threads", "kernel",
+               "MLUPS", "limit MLUPS", "% of limit");
+  for (int diameter : request.pipe_diameters) {
+    const int n = diameter + 2;
+    for (int t : threads) {
+      omp_set_num_threads(t);
+      const perf::Throughput limit = perf::measure_pipe_stream_limit(n, diameter, request.min_seconds);
+      for (const KernelVariant& v : kVariants) {
+        lbm::CollisionParameters p;
+        p.op = v.op;
+        p.tau0 = kStudyTau0;
+        p.smagorinsky_constant = v.smagorinsky_constant;
+        const perf::Throughput fluid = perf::measure_pipe_fluid(n, diameter, p, request.min_seconds);
+        rows.push_back({{"nx", n},
+                        {"ny", n},
+                        {"nz", n},
+                        {"diameter_cells", diameter},
+                        {"threads", t},
+                        {"precision", "float64"},
+                        {"kernel", v.name},
+                        {"mlups", fluid.mlups},
+                        {"limit_mlups", limit.mlups},
+                        {"limit_bandwidth_GB_s", limit.mlups * perf::kPipeBytesPerCellUpdate * 1e-3},
+                        {"fraction_of_limit", fluid.mlups / limit.mlups},
+                        {"steps", fluid.steps}});
+        if (!request.json)
+          fmt::print("{:>15} {:>7} {:>16} {:>9.1f} {:>12.1f} {:>9.0f}%\n",
+                     fmt::format("{}^3 D={}", n, diameter), t, v.name, fluid.mlups, limit.mlups,
+                     100 * fluid.mlups / limit.mlups);
+        std::fflush(stdout);
+      }
+    }
+  }
+  if (!request.json && !request.pipe_diameters.empty())
+    fmt::print("D3Q19 limit: a pure copy of the 19 population arrays (304 bytes per cell update, "
+               "float64, two lattices); kernel MLUPS count the fluid cells inside the circle.\n\n");
+  return rows;
+}
+
 }  // namespace
 
 int bench_command(const BenchRequest& request) {
@@ -170,6 +214,7 @@ int bench_command(const BenchRequest& request) {
     fmt::print("limit: a pure copy of the 9 population arrays (144 bytes per cell update, float64, "
                "two lattices); in-place limit: the 9 arrays read and written back in one lattice; "
                "LES cost: time over plain BGK.\n\n");
+  nlohmann::json pipe_rows = bench_pipe3d(request, threads);
   std::vector<nlohmann::json> coupled;
   if (!request.coupled_scene.empty()) {
     try {
@@ -206,6 +251,7 @@ int bench_command(const BenchRequest& request) {
   }
   if (request.json) {
     for (const auto& c : coupled) rows.push_back(c);
+    for (const auto& c : pipe_rows) rows.push_back(c);
     fmt::print("{}\n", rows.dump(2));
   }
   return 0;

@@ -9,6 +9,9 @@ namespace pf::app {
 struct BenchRequest {
   std::vector<std::string> sizes;  // "WxH"; empty: 500x100, 2000x400, 8000x1600
   std::vector<int> threads;        // empty: 1 and 2
+  // The 3D pipe (D3Q19): cells across the round pipe, each on a lattice of
+  // D + 2 cells along the axis and across (D = 62: the 64^3 class).
+  std::vector<int> pipe_diameters = {62};
   bool json = false;
   double min_seconds = 1.0;
   // The coupled case (fluid + IMB + DEM) and the per-frame render cost on this

@@ -66,6 +66,10 @@ int run_cli(int argc, char** argv) {
   bench_cmd->add_option("--size", bench.sizes, "Lattice WxH (repeatable; default 500x100 2000x400 8000x1600)");
   bench_cmd->add_option("--threads", bench.threads, "OpenMP threads (repeatable; default 1 and 2)");
   bench_cmd->add_option("--seconds", bench.min_seconds, "Minimum timing per measurement")->capture_default_str();
+  bench_cmd->add_option("--pipe", bench.pipe_diameters,
+                        "D3Q19 round pipe: cells across, on a (D+2)^3 lattice (repeatable; default 62, "
+                        "the 64^3 class; 254 is the 256^3 class, 5.6 GB)")
+      ->capture_default_str();
   bench_cmd->add_flag("--json", bench.json, "Print JSON instead of a table");
   bench_cmd->add_option("--coupled", bench.coupled_scene,
                         "Scene for the coupled-step and frame-cost measurement ('' to skip)")

@@ -34,11 +34,14 @@ template <class L>
 inline Moments<L> lattice_moments(const double (&f)[L::kQ], const Vector<L::kD>& accel) {
   double rho = 0;
   Vector<L::kD> j{};
+#pragma GCC unroll 32
   for (int i = 0; i < L::kQ; ++i) {
     rho += f[i];
+#pragma GCC unroll 32
     for (int a = 0; a < L::kD; ++a) j[a] += L::kC[i][a] * f[i];
   }
   Moments<L> m{rho, 1.0 / rho, {}};
+#pragma GCC unroll 32
   for (int a = 0; a < L::kD; ++a) m.u[a] = j[a] * m.inv_rho + 0.5 * accel[a];
   return m;
 }
@@ -48,10 +51,15 @@ inline Moments<L> lattice_moments(const double (&f)[L::kQ], const Vector<L::kD>&
 template <class L>
 inline Tensor<L::kD> lattice_stress_neq(const double (&f)[L::kQ], const Moments<L>& m) {
   Tensor<L::kD> pi{};
+#pragma GCC unroll 32
   for (int i = 0; i < L::kQ; ++i)
+#pragma GCC unroll 32
     for (int a = 0; a < L::kD; ++a)
+#pragma GCC unroll 32
       for (int b = a; b < L::kD; ++b) pi[a][b] += L::kC[i][a] * L::kC[i][b] * f[i];
+#pragma GCC unroll 32
   for (int a = 0; a < L::kD; ++a) {
+#pragma GCC unroll 32
     for (int b = a; b < L::kD; ++b) {
       pi[a][b] -= m.rho * (m.u[a] * m.u[b] + (a == b ? L::kCs2 : 0.0));
       pi[b][a] = pi[a][b];
@@ -67,7 +75,9 @@ template <int kD>
 inline LesRelaxation lattice_smagorinsky_relaxation(double tau0, double les_coefficient,
                                                     const Tensor<kD>& pi, double inv_rho) {
   double pi_pi = 0;
+#pragma GCC unroll 32
   for (int a = 0; a < kD; ++a)
+#pragma GCC unroll 32
     for (int b = 0; b < kD; ++b) pi_pi += pi[a][b] * pi[a][b];
   const double twice_tau =
       tau0 + std::sqrt(tau0 * tau0 + les_coefficient * std::sqrt(2.0 * pi_pi) * inv_rho);
@@ -79,11 +89,15 @@ template <class L>
 inline void lattice_hermite_populations(double (&f)[L::kQ], double keep, double a,
                                         const Vector<L::kD>& j, const Tensor<L::kD>& s) {
   double trace = 0;
+#pragma GCC unroll 32
   for (int d = 0; d < L::kD; ++d) trace += s[d][d];
+#pragma GCC unroll 32
   for (int i = 0; i < L::kQ; ++i) {
     double cj = 0, ccs = 0;
+#pragma GCC unroll 32
     for (int d = 0; d < L::kD; ++d) {
       cj += L::kC[i][d] * j[d];
+#pragma GCC unroll 32
       for (int e = 0; e < L::kD; ++e) ccs += L::kC[i][d] * L::kC[i][e] * s[d][e];
     }
     f[i] = keep * f[i] + L::kWeight[i] * (a + 3.0 * cj + 4.5 * (ccs - L::kCs2 * trace));
@@ -122,6 +136,7 @@ inline LatticeCollided<L> lattice_collide(double (&f)[L::kQ], const RowRelaxatio
   // Guo's source: first moment F = rho g, second moment u F + F u, weighted (1 - omega/2).
   const double source = kForce ? 1.0 - 0.5 * omega : 0.0;
   Vector<kD> j{}, force{};
+#pragma GCC unroll 32
   for (int a = 0; a < kD; ++a) {
     j[a] = m.rho * m.u[a];
     force[a] = source * m.rho * g[a];
@@ -132,15 +147,19 @@ inline LatticeCollided<L> lattice_collide(double (&f)[L::kQ], const RowRelaxatio
     // As in collision.hpp: the first-order part -F/2 of f - f_eq(u) is kept, not projected away.
     const double keep = 1.0 - omega;
     const double half_force = kForce ? 0.5 * keep : 0.0;
+#pragma GCC unroll 32
     for (int a = 0; a < kD; ++a) {
       first[a] = j[a] - half_force * m.rho * g[a] + force[a];
+#pragma GCC unroll 32
       for (int b = 0; b < kD; ++b)
         s[a][b] = m.u[a] * j[b] + keep * pi[a][b] + m.u[a] * force[b] + m.u[b] * force[a];
     }
     lattice_hermite_populations<L>(f, 0.0, m.rho, first, s);
   } else {
+#pragma GCC unroll 32
     for (int a = 0; a < kD; ++a) {
       first[a] = omega * j[a] + force[a];
+#pragma GCC unroll 32
       for (int b = 0; b < kD; ++b)
         s[a][b] = omega * m.u[a] * j[b] + m.u[a] * force[b] + m.u[b] * force[a];
     }
@@ -153,6 +172,7 @@ inline LatticeCollided<L> lattice_collide(double (&f)[L::kQ], const RowRelaxatio
 template <class L>
 inline double lattice_equilibrium(int i, double rho, const Vector<L::kD>& u) {
   double cu = 0, uu = 0;
+#pragma GCC unroll 32
   for (int a = 0; a < L::kD; ++a) {
     cu += L::kC[i][a] * u[a];
     uu += u[a] * u[a];

@@ -55,9 +55,11 @@ template <bool kWallRow>
 inline void stream_cell(double (&f)[kQ3], const double (&v1)[kQ3], const double (&v2)[kQ3],
                         const RowPointers& p, bool conserve_mass) {
   if constexpr (!kWallRow) {
+#pragma GCC unroll 32
     for (int i = 0; i < kQ3; ++i) f[i] = v1[i];
   } else {
     double gain = 0;
+#pragma GCC unroll 32
     for (int i = 0; i < kQ3; ++i) {
       f[i] = p.a[i] * v1[i] + p.b[i] * v2[i];
       gain += (p.a[i] - 1.0) * v1[i] + p.b[i] * v2[i];
@@ -66,17 +68,19 @@ inline void stream_cell(double (&f)[kQ3], const double (&v1)[kQ3], const double 
   }
 }
 
+// Collides one streamed cell, stores it at column x and returns its moments for the sums.
 template <CollisionOperator kOp, bool kLes, bool kForce>
-inline void collide_and_store(double (&f)[kQ3], const RowPointers& p, int x, const KernelInputs& k,
-                              Sums& s) {
+inline LatticeCollided<L> collide_and_store(double (&f)[kQ3], double* const (&dst)[kQ3], int x,
+                                            const KernelInputs& k) {
   const LatticeCollided<L> c =
       lattice_collide<L, kOp, kLes, kForce>(f, k.relaxation, k.les_coefficient, k.accel);
-  for (int i = 0; i < kQ3; ++i) p.dst[i][x] = f[i];
-  s.mass += c.rho;
-  s.mx += c.rho * c.u[0];
-  s.my += c.rho * c.u[1];
-  s.mz += c.rho * c.u[2];
-  s.max_u2 = std::max(s.max_u2, c.u[0] * c.u[0] + c.u[1] * c.u[1] + c.u[2] * c.u[2]);
+#pragma GCC unroll 32
+  for (int i = 0; i < kQ3; ++i) dst[i][x] = f[i];
+  return c;
+}
+
+inline double speed2(const LatticeCollided<L>& c) {
+  return c.u[0] * c.u[0] + c.u[1] * c.u[1] + c.u[2] * c.u[2];
 }
 
 }  // namespace
@@ -104,6 +108,7 @@ PipeFluidSolver::PipeFluidSolver(const PipeLatticeParameters& lattice,
   plan_rows();
   // Solid cells keep rest equilibrium in both lattices; nothing reads them.
   for (PipeLattice* field : {&current_, &next_})
+#pragma GCC unroll 32
     for (int i = 0; i < kQ3; ++i) std::fill_n(field->direction(i), field->cells(), L::kWeight[i]);
 }
 
@@ -116,6 +121,7 @@ void PipeFluidSolver::plan_rows() {
     for (int j = 0; j < n; ++j) {
       if (!is_fluid(j, k)) continue;
       RowPlan plan{k * n + j, false, {}};
+#pragma GCC unroll 32
       for (int i = 0; i < kQ3; ++i) {
         const int cx = L::kC[i][0], cy = L::kC[i][1], cz = L::kC[i][2];
         const int sj = periodic ? wrap_index(j - cy, n) : j - cy;
@@ -159,6 +165,7 @@ void PipeFluidSolver::initialize_equilibrium(std::span<const double> rho, std::s
   for (const RowPlan& plan : fluid_rows_) {
     for (int x = 0; x < nx; ++x) {
       const std::size_t c = std::size_t(plan.row) * nx + x;
+#pragma GCC unroll 32
       for (int i = 0; i < kQ3; ++i)
         current_.direction(i)[c] = lattice_equilibrium<L>(i, rho[c], {ux[c], uy[c], uz[c]});
     }
@@ -167,29 +174,68 @@ void PipeFluidSolver::initialize_equilibrium(std::span<const double> rho, std::s
 
 namespace {
 
+// One row: the seam columns (every column when nx < 3) wrap along the axis;
+// the interior is one SIMD loop over unit-stride sources, as the 2D kernel's.
 template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallRow>
-Sums stream_collide_row(const KernelInputs& k, const RowPointers& p, int nx) {
+Sums stream_collide_row(const KernelInputs k, const RowPointers& p, int nx) {
   Sums s;
-  // Seam columns (every column when nx < 3) wrap along the axis.
   for (int x : {0, nx - 1}) {
     double v1[kQ3], v2[kQ3], f[kQ3];
+#pragma GCC unroll 32
     for (int i = 0; i < kQ3; ++i) {
       v1[i] = p.row1[i][wrap_index(x + p.shift1[i], nx)];
       v2[i] = p.row2[i][wrap_index(x + p.shift2[i], nx)];
     }
     stream_cell<kWallRow>(f, v1, v2, p, k.conserve_mass);
-    collide_and_store<kOp, kLes, kForce>(f, p, x, k, s);
+    const LatticeCollided<L> c = collide_and_store<kOp, kLes, kForce>(f, p.dst, x, k);
+    s.mass += c.rho;
+    s.mx += c.rho * c.u[0];
+    s.my += c.rho * c.u[1];
+    s.mz += c.rho * c.u[2];
+    s.max_u2 = std::max(s.max_u2, speed2(c));
     if (nx == 1) return s;
   }
-  for (int x = 1; x < nx - 1; ++x) {
-    double v1[kQ3], v2[kQ3], f[kQ3];
-    for (int i = 0; i < kQ3; ++i) {
-      v1[i] = p.s1[i][x];
-      if constexpr (kWallRow) v2[i] = p.s2[i][x];
-    }
-    stream_cell<kWallRow>(f, v1, v2, p, k.conserve_mass);
-    collide_and_store<kOp, kLes, kForce>(f, p, x, k, s);
+  // Local copies: the stores through dst must not make the compiler reload them.
+  const double* s1[kQ3];
+  const double* s2[kQ3];
+  double* dst[kQ3];
+  double a[kQ3], b[kQ3];
+  for (int i = 0; i < kQ3; ++i) {
+    s1[i] = p.s1[i];
+    s2[i] = p.s2[i];
+    dst[i] = p.dst[i];
+    a[i] = p.a[i];
+    b[i] = p.b[i];
   }
+  double mass = 0, mx = 0, my = 0, mz = 0, max_u2 = 0;
+#pragma omp simd reduction(+ : mass, mx, my, mz) reduction(max : max_u2)
+  for (int x = 1; x < nx - 1; ++x) {
+    double f[kQ3];
+    if constexpr (kWallRow) {
+      double gain = 0;
+#pragma GCC unroll 32
+      for (int i = 0; i < kQ3; ++i) {
+        const double v1 = s1[i][x], v2 = s2[i][x];
+        f[i] = a[i] * v1 + b[i] * v2;
+        gain += (a[i] - 1.0) * v1 + b[i] * v2;
+      }
+      if (k.conserve_mass) f[0] -= gain;
+    } else {
+#pragma GCC unroll 32
+      for (int i = 0; i < kQ3; ++i) f[i] = s1[i][x];
+    }
+    const LatticeCollided<L> c = collide_and_store<kOp, kLes, kForce>(f, dst, x, k);
+    mass += c.rho;
+    mx += c.rho * c.u[0];
+    my += c.rho * c.u[1];
+    mz += c.rho * c.u[2];
+    max_u2 = std::max(max_u2, speed2(c));
+  }
+  s.mass += mass;
+  s.mx += mx;
+  s.my += my;
+  s.mz += mz;
+  s.max_u2 = std::max(s.max_u2, max_u2);
   return s;
 }
 
@@ -222,6 +268,7 @@ PipeStepTotals PipeFluidSolver::step() {
   for (long r = 0; r < rows; ++r) {
     const RowPlan& plan = fluid_rows_[r];
     RowPointers p;
+#pragma GCC unroll 32
     for (int i = 0; i < kQ3; ++i) {
       const Pull& pull = plan.pulls[i];
       p.row1[i] = current_.direction(pull.dir1) + std::ptrdiff_t(pull.row1) * nx;
@@ -267,6 +314,7 @@ void PipeFluidSolver::compute_macroscopic(PipeMacroscopic& out) const {
     for (int x = 0; x < nx; ++x) {
       double f[kQ3];
       double gain = 0;
+#pragma GCC unroll 32
       for (int i = 0; i < kQ3; ++i) {
         const Pull& pull = plan.pulls[i];
         const double v1 = current_.direction(pull.dir1)[std::size_t(pull.row1) * nx +

@@ -6,6 +6,7 @@
 
 #include "engine/lbm/fluid_solver.hpp"
 #include "engine/lbm/initial_profile.hpp"
+#include "engine/lbm/pipe_profile.hpp"
 #include "engine/perf/stream_limit.hpp"
 
 namespace pf::perf {
@@ -13,7 +14,7 @@ namespace pf::perf {
 namespace {
 
 template <class Step>
-Throughput time_steps(int nx, int ny, double min_seconds, Step&& step) {
+Throughput time_steps(std::size_t nx, std::size_t ny, double min_seconds, Step&& step) {
   step();  // warm-up: first touch of every page
   Throughput t;
   const auto start = std::chrono::steady_clock::now();
@@ -51,6 +52,36 @@ Throughput measure_stream_limit(int nx, int ny, double min_seconds) {
 Throughput measure_in_place_limit(int nx, int ny, double min_seconds) {
   lbm::LbmField a(nx, ny);
   return time_steps(nx, ny, min_seconds, [&] { stream_in_place(a); });
+}
+
+namespace {
+lbm::PipeLatticeParameters pipe_lattice(int nx, double diameter) {
+  lbm::PipeLatticeParameters p;
+  p.nx = nx;
+  p.diameter = diameter;
+  return p;
+}
+}  // namespace
+
+Throughput measure_pipe_fluid(int nx, double diameter, const lbm::CollisionParameters& collision,
+                              double min_seconds) {
+  lbm::PipeFluidSolver solver(pipe_lattice(nx, diameter), collision);
+  lbm::PowerLawProfile profile;
+  profile.centreline_velocity = 0.01;
+  profile.perturbation = 1e-3;
+  lbm::PipeMacroscopic fields;
+  lbm::pipe_power_law_fields(profile, solver, fields);
+  solver.initialize_equilibrium(fields.rho, fields.ux, fields.uy, fields.uz);
+  return time_steps(solver.fluid_cells(), 1, min_seconds, [&] { solver.step(); });
+}
+
+Throughput measure_pipe_stream_limit(int nx, double diameter, double min_seconds) {
+  const int n = lbm::round_pipe_cross_section(diameter).n;
+  lbm::PipeLattice a(nx, n), b(nx, n);
+  return time_steps(a.cells(), 1, min_seconds, [&] {
+    stream_copy(a, b);
+    std::swap(a.raw(), b.raw());
+  });
 }
 
 }  // namespace pf::perf

@@ -24,4 +24,12 @@ Throughput measure_stream_limit(int nx, int ny, double min_seconds);
 // The same for stream_in_place (the limit of an in-place scheme on one lattice).
 Throughput measure_in_place_limit(int nx, int ny, double min_seconds);
 
+// The 3D pipe (D3Q19): the fused kernel on an nx-long round pipe of the given
+// diameter (lattice units), MLUPS over its fluid cells, and the same copy limit
+// for its 19 arrays (2 * 19 * 8 bytes per cell update) over the whole lattice.
+inline constexpr double kPipeBytesPerCellUpdate = 2 * 19 * 8;
+Throughput measure_pipe_fluid(int nx, double diameter, const lbm::CollisionParameters& collision,
+                              double min_seconds);
+Throughput measure_pipe_stream_limit(int nx, double diameter, double min_seconds);
+
 }  // namespace pf::perf

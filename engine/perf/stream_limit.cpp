@@ -41,4 +41,23 @@ void stream_in_place(lbm::LbmField& field) {
   }
 }
 
+void stream_copy(const lbm::PipeLattice& in, lbm::PipeLattice& out) {
+  constexpr int kQ3 = lbm::D3Q19::kQ;
+  const int nx = in.nx();
+  const long rows = static_cast<long>(in.n()) * in.n();
+#pragma omp parallel for schedule(static)
+  for (long r = 0; r < rows; ++r) {
+    const double* src[kQ3];
+    double* dst[kQ3];
+    for (int i = 0; i < kQ3; ++i) {
+      src[i] = in.direction(i) + r * nx;
+      dst[i] = out.direction(i) + r * nx;
+    }
+#pragma omp simd
+    for (int x = 0; x < nx; ++x) {
+      for (int i = 0; i < kQ3; ++i) dst[i][x] = src[i][x];
+    }
+  }
+}
+
 }  // namespace pf::perf

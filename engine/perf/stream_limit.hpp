@@ -3,6 +3,7 @@
 #pragma once
 
 #include "engine/lbm/lbm_field.hpp"
+#include "engine/lbm/pipe_fluid_solver.hpp"
 
 namespace pf::perf {
 
@@ -14,5 +15,9 @@ void stream_copy(const lbm::LbmField& in, lbm::LbmField& out);
 // parallel over rows: the limit of an in-place streaming scheme, whose cell
 // update moves the same 2 * 9 * 8 bytes without a second lattice.
 void stream_in_place(lbm::LbmField& field);
+
+// The 3D pipe's limit: its 19 direction arrays copied side by side, in
+// parallel over rows along the axis; 2 * 19 * 8 bytes per cell.
+void stream_copy(const lbm::PipeLattice& in, lbm::PipeLattice& out);
 
 }  // namespace pf::perf
