@@ -11,6 +11,7 @@
 
 #include "app/scene.hpp"
 #include "render/frame_data.hpp"
+#include "render/volume_data.hpp"
 #include "render/line_chart.hpp"
 #include "render/run_recorder.hpp"
 
@@ -39,6 +40,16 @@ std::unique_ptr<FilmRecorder> make_film_recorder(const std::string& out_dir,
                                                  const std::string& scene_name,
                                                  const OutputSettings& output,
                                                  const render::RecorderOutputs& files);
+
+// Receives the whole 3D fluid of a pipe3d run each output interval: DIR/vtk/<scene>_volume_*.vti
+// and <scene>_volume.pvd for ParaView. Null in a build without the renderer.
+class VolumeRecorder {
+ public:
+  virtual ~VolumeRecorder() = default;
+  virtual void record(const render::VolumeData& volume) = 0;
+};
+std::unique_ptr<VolumeRecorder> make_volume_recorder(const std::string& out_dir,
+                                                     const std::string& scene_name);
 
 // The PNGs stacked top to bottom into one picture. False when nothing could be drawn.
 bool write_stacked_png(const std::vector<std::string>& png_paths, const std::string& out_path);

@@ -31,6 +31,10 @@ std::unique_ptr<FilmRecorder> make_film_recorder(const std::string&, const std::
   return std::make_unique<NullFilmRecorder>(files.first_frame);
 }
 
+std::unique_ptr<VolumeRecorder> make_volume_recorder(const std::string&, const std::string&) {
+  return nullptr;
+}
+
 bool write_stacked_png(const std::vector<std::string>&, const std::string&) { return false; }
 
 bool write_chart_png(const render::ChartSpec&, const std::string&) { return false; }

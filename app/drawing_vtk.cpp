@@ -10,6 +10,7 @@
 #include "render/image_compare.hpp"
 #include "render/stacked_layout.hpp"
 #include "render/video_writer.hpp"
+#include "render/vtk_data_writer.hpp"
 
 namespace pf::app {
 
@@ -28,6 +29,16 @@ class VtkFilmRecorder final : public FilmRecorder {
   render::RunRecorder recorder_;
 };
 
+class VtkVolumeRecorder final : public VolumeRecorder {
+ public:
+  VtkVolumeRecorder(const std::string& out_dir, const std::string& scene_name)
+      : writer_(std::filesystem::path(out_dir) / "vtk", scene_name) {}
+  void record(const render::VolumeData& volume) override { writer_.write(volume); }
+
+ private:
+  render::VolumeSeriesWriter writer_;
+};
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -41,6 +52,11 @@ std::unique_ptr<FilmRecorder> make_film_recorder(const std::string& out_dir,
                                                  const OutputSettings& output,
                                                  const render::RecorderOutputs& files) {
   return std::make_unique<VtkFilmRecorder>(out_dir, scene_name, output, files);
+}
+
+std::unique_ptr<VolumeRecorder> make_volume_recorder(const std::string& out_dir,
+                                                     const std::string& scene_name) {
+  return std::make_unique<VtkVolumeRecorder>(out_dir, scene_name);
 }
 
 bool write_stacked_png(const std::vector<std::string>& png_paths, const std::string& out_path) {

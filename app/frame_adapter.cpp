@@ -5,17 +5,21 @@
 
 namespace pf::app {
 
+namespace {
+// Lattice velocities (or densities, with to_si = density_to_si) into SI, resizing `si`.
+template <class ToSi>
+void to_si(const std::vector<double>& lattice, std::vector<double>& si, ToSi&& convert) {
+  si.resize(lattice.size());
+  for (std::size_t c = 0; c < lattice.size(); ++c) si[c] = convert(lattice[c]);
+}
+}  // namespace
+
 void FrameAdapter::fill_fluid(const lbm::MacroscopicFields& m, const UnitConverter& u, int nx,
                               int ny, double time_s, double flow_velocity_m_s) {
-  const std::size_t n = m.rho.size();
-  ux_m_s_.resize(n);
-  uy_m_s_.resize(n);
-  density_kg_m3_.resize(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    ux_m_s_[c] = u.velocity_to_si(m.ux[c]);
-    uy_m_s_[c] = u.velocity_to_si(m.uy[c]);
-    density_kg_m3_[c] = u.density_to_si(m.rho[c]);
-  }
+  const auto velocity = [&u](double v) { return u.velocity_to_si(v); };
+  to_si(m.ux, ux_m_s_, velocity);
+  to_si(m.uy, uy_m_s_, velocity);
+  to_si(m.rho, density_kg_m3_, [&u](double rho) { return u.density_to_si(rho); });
   frame_.scene_name = scene_name_;
   frame_.time_s = time_s;
   frame_.flow_velocity_m_s = flow_velocity_m_s;
@@ -34,6 +38,27 @@ const render::FrameData& FrameAdapter::frame(sim::PipeSimulation& simulation) {
   frame_.solid_fraction = {};
   frame_.particles.clear();
   return frame_;
+}
+
+const render::VolumeData& FrameAdapter::volume(sim::PipeSimulation& simulation) {
+  const lbm::PipeMacroscopic& m = simulation.macroscopic();
+  const lbm::PipeFluidSolver& fluid = simulation.fluid();
+  const UnitConverter& u = simulation.units();
+  const auto velocity = [&u](double v) { return u.velocity_to_si(v); };
+  to_si(m.ux, ux_m_s_, velocity);
+  to_si(m.uy, uy_m_s_, velocity);
+  to_si(m.uz, uz_m_s_, velocity);
+  to_si(m.rho, density_kg_m3_, [&u](double rho) { return u.density_to_si(rho); });
+  const std::size_t n = m.rho.size();
+  solid_.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    // PipeLattice::index: x fastest, then y, then z; a row is fluid or solid along its length.
+    const std::size_t row = c / static_cast<std::size_t>(fluid.nx());
+    solid_[c] = fluid.is_fluid(static_cast<int>(row % fluid.n()), static_cast<int>(row / fluid.n())) ? 0.0 : 1.0;
+  }
+  volume_ = {simulation.time_s(), fluid.nx(), fluid.n(), fluid.n(), u.dx_m(),
+             ux_m_s_, uy_m_s_, uz_m_s_, density_kg_m3_, solid_};
+  return volume_;
 }
 
 const render::FrameData& FrameAdapter::frame(sim::Simulation& simulation) {

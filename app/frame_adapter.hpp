@@ -7,6 +7,7 @@
 #include "engine/sim/pipe_simulation.hpp"
 #include "engine/sim/simulation.hpp"
 #include "render/frame_data.hpp"
+#include "render/volume_data.hpp"
 
 namespace pf::app {
 
@@ -17,6 +18,8 @@ class FrameAdapter {
   const render::FrameData& frame(sim::Simulation& simulation);
   // A 3D pipe run: its vertical mid-plane through the axis (pipe_mid_plane.hpp).
   const render::FrameData& frame(sim::PipeSimulation& simulation);
+  // The whole 3D field of a pipe run, for the .vti files (x along the axis).
+  const render::VolumeData& volume(sim::PipeSimulation& simulation);
 
  private:
   // The fluid of an nx x ny plane in SI units, with the frame's title fields.
@@ -26,6 +29,8 @@ class FrameAdapter {
   std::string scene_name_;
   std::vector<double> ux_m_s_, uy_m_s_, density_kg_m3_;
   lbm::MacroscopicFields plane_;
+  std::vector<double> uz_m_s_, solid_;
+  render::VolumeData volume_;
   render::FrameData frame_;
 };
 

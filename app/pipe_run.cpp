@@ -58,15 +58,19 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
   sim::FlowSample last;
   const auto start = std::chrono::steady_clock::now();
   std::unique_ptr<FilmRecorder> film;
+  std::unique_ptr<VolumeRecorder> volume;
   try {
     FlowRecorder flow(out_dir + "/flow.csv", false);
     FrameAdapter adapter(scene.name);
+    // The films and the mid-plane .vti as in 2D; with output.vtk also the whole 3D field.
     if (o.png_frames || o.video || o.vtk)
       film = make_film_recorder(out_dir, scene.name, o, {o.png_frames, o.video, o.vtk, 0, ""});
+    if (o.vtk) volume = make_volume_recorder(out_dir, scene.name);
     const auto record = [&] {
       flow.record(simulation->sample());
       last = flow.last();
       if (film) film->record(adapter.frame(*simulation));
+      if (volume) volume->record(adapter.volume(*simulation));
     };
     ProgressReporter progress(total_steps, scene.run.duration_s, cells, request.quiet);
     record();

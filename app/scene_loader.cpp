@@ -245,11 +245,12 @@ void check_pipe3d(MapReader& root, const Scene& s) {
   const double available = available_memory_bytes();
   if (size.bytes > available)
     root.problem("lattice",
-                 fmt::format("dx_m = {} gives a {} x {} x {} D3Q19 lattice ({:.3g} cells) that needs "
+                 fmt::format("dx_m = {} gives a {:.0f} x {:.0f} x {:.0f} D3Q19 lattice that needs "
                              "{:.0f} bytes ({:.2f} GiB); this machine has {:.0f} bytes ({:.2f} GiB) "
                              "available — raise lattice.dx_m or shorten pipe.length_m",
-                             c.lattice.dx_m, size.nx, size.n, size.n, static_cast<double>(size.cells),
-                             size.bytes, size.bytes / (1 << 30), available, available / (1 << 30)));
+                             c.lattice.dx_m, std::round(c.pipe.length_m / c.lattice.dx_m),
+                             std::ceil(size.diameter) + 2, std::ceil(size.diameter) + 2, size.bytes,
+                             size.bytes / (1 << 30), available, available / (1 << 30)));
 }
 
 void check_consistency(MapReader& root, const Scene& s) {

@@ -12,7 +12,8 @@ add_library(pf_fuzz_scene_loading STATIC
   ${PROJECT_SOURCE_DIR}/app/scene_loader.cpp
   ${PROJECT_SOURCE_DIR}/app/yaml_reader.cpp
   ${PROJECT_SOURCE_DIR}/app/scene_error.cpp
-  ${PROJECT_SOURCE_DIR}/app/sweep_plan.cpp)
+  ${PROJECT_SOURCE_DIR}/app/sweep_plan.cpp
+  ${PROJECT_SOURCE_DIR}/app/system_memory.cpp)
 target_link_libraries(pf_fuzz_scene_loading PUBLIC pf_engine yaml-cpp fmt::fmt)
 
 function(pf_add_fuzzer name)

@@ -10,9 +10,11 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -37,16 +39,14 @@ void finish_write(Writer* writer, const std::filesystem::path& path) {
   if (writer->Write() != 1) throw std::runtime_error("cannot write VTK file " + path.string());
 }
 
-}  // namespace
-
-void write_vti(const FrameData& f, const std::filesystem::path& path) {
-  const std::size_t cells = std::size_t(f.nx) * f.ny;
-  if (f.ux_m_s.size() != cells || f.uy_m_s.size() != cells) {
-    throw std::invalid_argument("write_vti: velocity arrays must have nx*ny values for " + path.string());
-  }
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(f.nx + 1, f.ny + 1, 1);
-  image->SetSpacing(f.dx_m, f.dx_m, f.dx_m);
+// An image of cells (points_z = 1: a 2D image) with cell data "velocity" (3 components) and
+// "speed" from velocity(n) = {u_x, u_y, u_z} of cell n.
+template <class Velocity>
+vtkSmartPointer<vtkImageData> velocity_image(int nx, int ny, int points_z, double dx,
+                                             std::size_t cells, Velocity&& velocity_of) {
+  vtkSmartPointer<vtkImageData> image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(nx + 1, ny + 1, points_z);
+  image->SetSpacing(dx, dx, dx);
   image->SetOrigin(0, 0, 0);
   vtkNew<vtkDoubleArray> velocity, speed;
   velocity->SetName("velocity");
@@ -55,11 +55,37 @@ void write_vti(const FrameData& f, const std::filesystem::path& path) {
   speed->SetName("speed");
   speed->SetNumberOfValues(vtkIdType(cells));
   for (std::size_t n = 0; n < cells; ++n) {
-    velocity->SetTuple3(vtkIdType(n), f.ux_m_s[n], f.uy_m_s[n], 0);
-    speed->SetValue(vtkIdType(n), std::hypot(f.ux_m_s[n], f.uy_m_s[n]));
+    const std::array<double, 3> u = velocity_of(n);
+    velocity->SetTuple3(vtkIdType(n), u[0], u[1], u[2]);
+    speed->SetValue(vtkIdType(n), u[2] == 0 ? std::hypot(u[0], u[1]) : std::hypot(u[0], u[1], u[2]));
   }
   image->GetCellData()->AddArray(velocity);
   image->GetCellData()->AddArray(speed);
+  return image;
+}
+
+void create_output_directory(const std::filesystem::path& directory) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) throw std::runtime_error("cannot create " + directory.string() + ": " + ec.message());
+}
+
+std::string record_index(long record) {
+  char index[32];
+  std::snprintf(index, sizeof index, "%06ld", record);
+  return index;
+}
+
+}  // namespace
+
+void write_vti(const FrameData& f, const std::filesystem::path& path) {
+  const std::size_t cells = std::size_t(f.nx) * f.ny;
+  if (f.ux_m_s.size() != cells || f.uy_m_s.size() != cells) {
+    throw std::invalid_argument("write_vti: velocity arrays must have nx*ny values for " + path.string());
+  }
+  vtkSmartPointer<vtkImageData> image = velocity_image(
+      f.nx, f.ny, 1, f.dx_m, cells,
+      [&f](std::size_t n) { return std::array<double, 3>{f.ux_m_s[n], f.uy_m_s[n], 0.0}; });
   if (f.density_kg_m3.size() == cells) image->GetCellData()->AddArray(scalar_array("density", f.density_kg_m3));
   if (f.solid_fraction.size() == cells) {
     image->GetCellData()->AddArray(scalar_array("solid_fraction", f.solid_fraction));
@@ -124,20 +150,46 @@ void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& e
 
 VtkDataWriter::VtkDataWriter(std::filesystem::path directory, std::string scene_name)
     : directory_(std::move(directory)), scene_name_(std::move(scene_name)) {
-  std::error_code ec;
-  std::filesystem::create_directories(directory_, ec);
-  if (ec) throw std::runtime_error("cannot create " + directory_.string() + ": " + ec.message());
+  create_output_directory(directory_);
 }
 
 void VtkDataWriter::write(const FrameData& frame) {
-  char index[32];
-  std::snprintf(index, sizeof index, "%06ld", frames_);
+  const std::string index = record_index(frames_);
   const std::string fluid = scene_name_ + "_fluid_" + index + ".vti";
   const std::string parts = scene_name_ + "_particles_" + index + ".vtp";
   write_vti(frame, directory_ / fluid);
   write_vtp(frame, directory_ / parts);
   entries_.push_back({frame.time_s, 0, fluid});
   entries_.push_back({frame.time_s, 1, parts});
+  write_pvd(pvd_path(), entries_);
+  ++frames_;
+}
+
+void write_volume_vti(const VolumeData& v, const std::filesystem::path& path) {
+  const std::size_t cells = std::size_t(v.nx) * v.ny * v.nz;
+  if (v.ux_m_s.size() != cells || v.uy_m_s.size() != cells || v.uz_m_s.size() != cells)
+    throw std::invalid_argument("write_volume_vti: velocity arrays must have nx*ny*nz values for " +
+                                path.string());
+  vtkSmartPointer<vtkImageData> image =
+      velocity_image(v.nx, v.ny, v.nz + 1, v.dx_m, cells, [&v](std::size_t n) {
+        return std::array<double, 3>{v.ux_m_s[n], v.uy_m_s[n], v.uz_m_s[n]};
+      });
+  if (v.density_kg_m3.size() == cells) image->GetCellData()->AddArray(scalar_array("density", v.density_kg_m3));
+  if (v.solid.size() == cells) image->GetCellData()->AddArray(scalar_array("solid", v.solid));
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(image);
+  finish_write(writer.Get(), path);
+}
+
+VolumeSeriesWriter::VolumeSeriesWriter(std::filesystem::path directory, std::string scene_name)
+    : directory_(std::move(directory)), scene_name_(std::move(scene_name)) {
+  create_output_directory(directory_);
+}
+
+void VolumeSeriesWriter::write(const VolumeData& volume) {
+  const std::string file = scene_name_ + "_volume_" + record_index(frames_) + ".vti";
+  write_volume_vti(volume, directory_ / file);
+  entries_.push_back({volume.time_s, 0, file});
   write_pvd(pvd_path(), entries_);
   ++frames_;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "render/frame_data.hpp"
+#include "render/volume_data.hpp"
 
 namespace pf::render {
 
@@ -32,6 +33,25 @@ class VtkDataWriter {
   void write(const FrameData& frame);
   long frames_written() const { return frames_; }
   std::filesystem::path pvd_path() const { return directory_ / (scene_name_ + ".pvd"); }
+
+ private:
+  std::filesystem::path directory_;
+  std::string scene_name_;
+  std::vector<PvdEntry> entries_;
+  long frames_ = 0;
+};
+
+// A 3D fluid (the 3D pipe) as cell data on an nx x ny x nz image: "velocity" (m/s, 3
+// components), "speed", and "density" and "solid" when given.
+void write_volume_vti(const VolumeData& volume, const std::filesystem::path& path);
+
+// One <scene>_volume_000123.vti per record in directory and <scene>_volume.pvd rewritten after each.
+class VolumeSeriesWriter {
+ public:
+  VolumeSeriesWriter(std::filesystem::path directory, std::string scene_name);
+  void write(const VolumeData& volume);
+  long frames_written() const { return frames_; }
+  std::filesystem::path pvd_path() const { return directory_ / (scene_name_ + "_volume.pvd"); }
 
  private:
   std::filesystem::path directory_;

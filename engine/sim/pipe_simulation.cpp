@@ -27,14 +27,19 @@ UnitConverter pipe_units(const SimulationConfig& c) {
 }
 
 PipeLatticeSize pipe_lattice_size(const SimulationConfig& config) {
-  const lbm::PipeLatticeParameters p = pipe_lattice(config);
+  // In double first: a hostile dx must give a refusal with the bytes, not an int overflow.
+  const double along = std::round(config.pipe.length_m / config.lattice.dx_m);
+  const double diameter = config.pipe.diameter_m / config.lattice.dx_m;
+  const double across = std::ceil(diameter) + 2;
   PipeLatticeSize s;
-  s.nx = p.nx;
-  s.diameter = p.diameter;
-  s.n = lbm::round_pipe_cross_section(p.diameter).n;
-  s.cells = static_cast<std::size_t>(s.nx) * s.n * s.n;
+  s.diameter = diameter;
   constexpr double kDoublesPerCell = 2 * lbm::D3Q19::kQ + 4;
-  s.bytes = static_cast<double>(s.cells) * kDoublesPerCell * sizeof(double);
+  s.bytes = along * across * across * kDoublesPerCell * sizeof(double);
+  constexpr double kMaxCells = 1e15;
+  if (!(along * across * across < kMaxCells)) return s;  // nx, n and cells stay 0
+  s.nx = static_cast<int>(along);
+  s.n = static_cast<int>(across);
+  s.cells = static_cast<std::size_t>(along * across * across);
   return s;
 }
 

@@ -25,6 +25,7 @@ struct PipeLatticeSize {
   // four macroscopic fields (PipeMacroscopic).
   double bytes = 0;
 };
+// Sizes beyond 1e15 cells leave nx, n and cells at 0 (bytes and diameter still say how large).
 PipeLatticeSize pipe_lattice_size(const SimulationConfig& config);
 
 // The 3D lattice has no slab: a lattice cell is dx^3, so the converter's

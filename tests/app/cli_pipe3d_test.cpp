@@ -44,6 +44,18 @@ TEST(CliPipe3d, RunWritesFlowCsvAndSummary) {
   EXPECT_EQ(testing::count_lines(out + "/flow.csv"), 6);  // t = 0, 0.5, 1, 1.5, 2 ms and the header
 }
 
+TEST(CliPipe3d, VtkOutputHoldsTheWholePipe) {
+  const std::string scene = write_temp_file("vtk_pipe3d.yaml", kSmallPipe);
+  const std::string out = scene + ".run";
+  const auto r = run_pipeflow("run " + scene + " --quiet --set output.vtk=true --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string vti = read_text(out + "/vtk/small-pipe3d_volume_000004.vti");
+  // A 10 x 10 x 10 cell image: WholeExtent counts points, 0..10 on each axis.
+  EXPECT_NE(vti.find("WholeExtent=\"0 10 0 10 0 10\""), std::string::npos) << vti.substr(0, 400);
+  EXPECT_NE(read_text(out + "/vtk/small-pipe3d_volume.pvd").find("small-pipe3d_volume_000004.vti"),
+            std::string::npos);
+}
+
 TEST(CliPipe3d, CheckStatesTheMemoryNeeded) {
   const std::string scene = write_temp_file("check_pipe3d.yaml", kSmallPipe);
   const auto r = run_pipeflow("check " + scene);
