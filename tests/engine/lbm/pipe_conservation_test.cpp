@@ -10,9 +10,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include "engine/lbm/pipe_fluid_solver.hpp"
+#include "tests/engine/lbm/pipe_test_flows.hpp"
 
 namespace pf::lbm {
 namespace {
@@ -27,17 +27,7 @@ double relative_mass_drift(bool conserve_mass) {
   collision.tau0 = 0.55;
   collision.smagorinsky_constant = 0.14;
   PipeFluidSolver solver(lattice, collision);
-  const std::size_t cells = solver.cells();
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> noise(-0.01, 0.01);
-  std::vector<double> rho(cells), ux(cells), uy(cells), uz(cells);
-  for (std::size_t c = 0; c < cells; ++c) {
-    rho[c] = 1.0 + noise(rng);
-    ux[c] = 0.03 + noise(rng);
-    uy[c] = noise(rng);
-    uz[c] = noise(rng);
-  }
-  solver.initialize_equilibrium(rho, ux, uy, uz);
+  testing::initialize_perturbed_flow(solver, 3, 0.03, 0.01);
   solver.set_body_acceleration({2e-5, 0, 0});
   double mass0 = 0, mass = 0;
   for (int s = 0; s < 10000; ++s) {
