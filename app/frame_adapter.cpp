@@ -1,29 +1,69 @@
 // Engine state -> render::FrameData in SI units (see frame_adapter.hpp).
 #include "app/frame_adapter.hpp"
 
+#include "engine/lbm/pipe_mid_plane.hpp"
+
 namespace pf::app {
 
-const render::FrameData& FrameAdapter::frame(sim::Simulation& simulation) {
-  const lbm::MacroscopicFields& m = simulation.macroscopic();
-  const UnitConverter& u = simulation.units();
-  const std::size_t n = m.rho.size();
-  ux_m_s_.resize(n);
-  uy_m_s_.resize(n);
-  density_kg_m3_.resize(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    ux_m_s_[c] = u.velocity_to_si(m.ux[c]);
-    uy_m_s_[c] = u.velocity_to_si(m.uy[c]);
-    density_kg_m3_[c] = u.density_to_si(m.rho[c]);
-  }
+namespace {
+// Lattice velocities (or densities, with to_si = density_to_si) into SI, resizing `si`.
+template <class ToSi>
+void to_si(const std::vector<double>& lattice, std::vector<double>& si, ToSi&& convert) {
+  si.resize(lattice.size());
+  for (std::size_t c = 0; c < lattice.size(); ++c) si[c] = convert(lattice[c]);
+}
+}  // namespace
+
+void FrameAdapter::fill_fluid(const lbm::MacroscopicFields& m, const UnitConverter& u, int nx,
+                              int ny, double time_s, double flow_velocity_m_s) {
+  const auto velocity = [&u](double v) { return u.velocity_to_si(v); };
+  to_si(m.ux, ux_m_s_, velocity);
+  to_si(m.uy, uy_m_s_, velocity);
+  to_si(m.rho, density_kg_m3_, [&u](double rho) { return u.density_to_si(rho); });
   frame_.scene_name = scene_name_;
-  frame_.time_s = simulation.time_s();
-  frame_.flow_velocity_m_s = simulation.config().initial_flow.velocity_m_s;
-  frame_.nx = simulation.nx();
-  frame_.ny = simulation.ny();
+  frame_.time_s = time_s;
+  frame_.flow_velocity_m_s = flow_velocity_m_s;
+  frame_.nx = nx;
+  frame_.ny = ny;
   frame_.dx_m = u.dx_m();
   frame_.ux_m_s = ux_m_s_;
   frame_.uy_m_s = uy_m_s_;
   frame_.density_kg_m3 = density_kg_m3_;
+}
+
+const render::FrameData& FrameAdapter::frame(sim::PipeSimulation& simulation) {
+  lbm::axial_mid_plane(simulation.fluid(), simulation.macroscopic(), plane_);
+  fill_fluid(plane_, simulation.units(), simulation.fluid().nx(), simulation.fluid().n() - 2,
+             simulation.time_s(), simulation.config().initial_flow.velocity_m_s);
+  frame_.solid_fraction = {};
+  frame_.particles.clear();
+  return frame_;
+}
+
+const render::VolumeData& FrameAdapter::volume(sim::PipeSimulation& simulation) {
+  const lbm::PipeMacroscopic& m = simulation.macroscopic();
+  const lbm::PipeFluidSolver& fluid = simulation.fluid();
+  const UnitConverter& u = simulation.units();
+  const auto velocity = [&u](double v) { return u.velocity_to_si(v); };
+  to_si(m.ux, ux_m_s_, velocity);
+  to_si(m.uy, uy_m_s_, velocity);
+  to_si(m.uz, uz_m_s_, velocity);
+  to_si(m.rho, density_kg_m3_, [&u](double rho) { return u.density_to_si(rho); });
+  const std::size_t n = m.rho.size();
+  solid_.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    // PipeLattice::index: x fastest, then y, then z; a row is fluid or solid along its length.
+    const std::size_t row = c / static_cast<std::size_t>(fluid.nx());
+    solid_[c] = fluid.is_fluid(static_cast<int>(row % fluid.n()), static_cast<int>(row / fluid.n())) ? 0.0 : 1.0;
+  }
+  volume_ = {simulation.time_s(), fluid.nx(), fluid.n(), fluid.n(), u.dx_m(),
+             ux_m_s_, uy_m_s_, uz_m_s_, density_kg_m3_, solid_};
+  return volume_;
+}
+
+const render::FrameData& FrameAdapter::frame(sim::Simulation& simulation) {
+  fill_fluid(simulation.macroscopic(), simulation.units(), simulation.nx(), simulation.ny(),
+             simulation.time_s(), simulation.config().initial_flow.velocity_m_s);
   frame_.solid_fraction = simulation.coupling().solid_fraction();
   frame_.particles.clear();
   if (const dem::DemSystem* dem = simulation.particles()) {

@@ -4,8 +4,10 @@
 
 #include <vector>
 
+#include "engine/sim/pipe_simulation.hpp"
 #include "engine/sim/simulation.hpp"
 #include "render/frame_data.hpp"
+#include "render/volume_data.hpp"
 
 namespace pf::app {
 
@@ -14,10 +16,21 @@ class FrameAdapter {
   explicit FrameAdapter(std::string scene_name) : scene_name_(std::move(scene_name)) {}
   // The returned frame refers to this adapter's buffers until the next call.
   const render::FrameData& frame(sim::Simulation& simulation);
+  // A 3D pipe run: its vertical mid-plane through the axis (pipe_mid_plane.hpp).
+  const render::FrameData& frame(sim::PipeSimulation& simulation);
+  // The whole 3D field of a pipe run, for the .vti files (x along the axis).
+  const render::VolumeData& volume(sim::PipeSimulation& simulation);
 
  private:
+  // The fluid of an nx x ny plane in SI units, with the frame's title fields.
+  void fill_fluid(const lbm::MacroscopicFields& m, const UnitConverter& u, int nx, int ny,
+                  double time_s, double flow_velocity_m_s);
+
   std::string scene_name_;
   std::vector<double> ux_m_s_, uy_m_s_, density_kg_m3_;
+  lbm::MacroscopicFields plane_;
+  std::vector<double> uz_m_s_, solid_;
+  render::VolumeData volume_;
   render::FrameData frame_;
 };
 

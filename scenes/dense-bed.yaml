@@ -4,7 +4,7 @@
 # settled under their buoyant weight in still water, and then carried by a flow
 # that a pump holds at a bulk velocity of 1.5 m/s. bed.csv and bed_profile.csv
 # record the transport rate, the bead velocity against height, the saltating
-# fraction, the porosity and the bed's shear (docs/method.md section 9).
+# fraction, the porosity and the bed's shear (docs/method.md section 10).
 name: dense-bed
 description: 300 beads of 6-10 mm deposited as a bed, pump holding bulk 1.5 m/s
 pipe:
@@ -46,7 +46,7 @@ contact:
   # and creeps: the deposited bed of this scene was still speeding up after
   # 50 ms of settling (a bead at 0.03 m/s). EPSD rolling resistance with
   # mu_r = 0.1, a common value for rounded grains, holds it: at rest below
-  # 1e-6 m/s within about 20 ms (docs/method.md section 9).
+  # 1e-6 m/s within about 20 ms (docs/method.md section 10).
   rolling_model: epsd
   rolling_friction: 0.1
 gravity_m_s2: [0, -9.81]
