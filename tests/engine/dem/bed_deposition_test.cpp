@@ -179,7 +179,7 @@ TEST(BedSettling, TheDepositedBedComesToRestWithSmallOverlaps) {
   DemParameters parameters;
   parameters.domain = pipe(0.2);
   // Rolling resistance as in scenes/dense-bed.yaml: without it frictional disk piles creep by
-  // rolling (docs/method.md section 9).
+  // rolling (docs/method.md section 10).
   parameters.contact.rolling_model = RollingResistanceModel::elastic_plastic;
   parameters.contact.rolling_friction = 0.1;
   const SettledBed settled = settle_bed(parameters, deposit_bed(study_bed(150), parameters.domain));
