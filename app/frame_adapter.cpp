@@ -1,6 +1,12 @@
 // Engine state -> render::FrameData in SI units (see frame_adapter.hpp).
 #include "app/frame_adapter.hpp"
 
+#include <fmt/format.h>
+
+#include "engine/diag/saltation_tracker.hpp"
+#include "engine/lbm/flow_diagnostics.hpp"
+#include "engine/lbm/initial_profile.hpp"
+
 namespace pf::app {
 
 const render::FrameData& FrameAdapter::frame(sim::Simulation& simulation) {
@@ -25,6 +31,9 @@ const render::FrameData& FrameAdapter::frame(sim::Simulation& simulation) {
   frame_.uy_m_s = uy_m_s_;
   frame_.density_kg_m3 = density_kg_m3_;
   frame_.solid_fraction = simulation.coupling().solid_fraction();
+  frame_.bulk_velocity_m_s = u.velocity_to_si(lbm::flow_diagnostics(m).bulk_velocity);
+  if (frame_.reference_profile_m_s.size() != static_cast<std::size_t>(frame_.ny))
+    fill_initial_profile(simulation);
   frame_.particles.clear();
   if (const dem::DemSystem* dem = simulation.particles()) {
     const auto& salt = simulation.saltation().records();
@@ -39,10 +48,28 @@ const render::FrameData& FrameAdapter::frame(sim::Simulation& simulation) {
       g.saltation_order = k < salt.size() ? salt[k].order : 0;
       g.vx_m_s = d.velocity_m_s.x();
       g.vy_m_s = d.velocity_m_s.y();
+      g.lift_m = diag::SaltationTracker::lift_m(d);
+      g.first_saltation_time_s = k < salt.size() ? salt[k].first_saltation_time_s : -1;
       frame_.particles.push_back(g);
     }
   }
   return frame_;
+}
+
+// The initial power law u(y) (docs/method.md section 6) on the frame's rows, in SI: the profile
+// is linear in its centreline velocity, so the SI centreline gives SI velocities.
+void FrameAdapter::fill_initial_profile(const sim::Simulation& simulation) {
+  const sim::InitialFlowConfig& init = simulation.config().initial_flow;
+  lbm::PowerLawProfile profile;
+  profile.exponent = init.exponent;
+  profile.centreline_velocity =
+      init.velocity_is_bulk ? init.velocity_m_s / lbm::power_law_bulk_ratio(init.exponent)
+                            : init.velocity_m_s;
+  frame_.reference_profile_m_s.resize(static_cast<std::size_t>(frame_.ny));
+  for (int j = 0; j < frame_.ny; ++j)
+    frame_.reference_profile_m_s[static_cast<std::size_t>(j)] =
+        lbm::power_law_velocity(profile, frame_.ny, j);
+  frame_.reference_profile_name = fmt::format("initial power law, n = {:g}", init.exponent);
 }
 
 }  // namespace pf::app

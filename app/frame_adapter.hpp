@@ -16,6 +16,8 @@ class FrameAdapter {
   const render::FrameData& frame(sim::Simulation& simulation);
 
  private:
+  void fill_initial_profile(const sim::Simulation& simulation);
+
   std::string scene_name_;
   std::vector<double> ux_m_s_, uy_m_s_, density_kg_m3_;
   render::FrameData frame_;

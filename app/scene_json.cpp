@@ -93,8 +93,19 @@ nlohmann::json scene_to_json(const Scene& s) {
                  {"velocity_vectors", o.render.velocity_vectors},
                  {"trail_s", o.render.trail_seconds},
                  {"title", o.render.title},
+                 {"plot_bead_velocity", o.render.plot_bead_velocity},
+                 {"plot_bulk_velocity", o.render.plot_bulk_velocity},
+                 {"plot_lift", o.render.plot_lift},
+                 {"plot_height", o.render.plot_height},
+                 {"profile_inset", o.render.profile_inset},
+                 {"bead_numbers", o.render.bead_numbers},
+                 {"saltation_markers", o.render.saltation_markers},
+                 {"scale_bar", o.render.scale_bar},
+                 {"time_label", o.render.time_label},
                  {"fps", o.video_options.fps},
                  {"bit_rate", o.video_options.bit_rate}};
+  // Unset (mid-length) is no value the schema accepts, so it is left out.
+  if (o.render.profile_x_m >= 0) j["output"]["profile_x_m"] = o.render.profile_x_m;
   return j;
 }
 

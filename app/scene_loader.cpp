@@ -182,12 +182,28 @@ void read_coupling(MapReader r, imb::ImbParameters& c) {
                                          {0.0, 1.0, true, " of the contact radius"});
 }
 
+// The live plots, profile inset and labels of issue 15 (render_options.hpp).
+void read_teaching_overlays(MapReader& r, render::RenderOptions& v) {
+  v.plot_bead_velocity = r.boolean("plot_bead_velocity", v.plot_bead_velocity);
+  v.plot_bulk_velocity = r.boolean("plot_bulk_velocity", v.plot_bulk_velocity);
+  v.plot_lift = r.boolean("plot_lift", v.plot_lift);
+  v.plot_height = static_cast<int>(r.integer("plot_height", v.plot_height, 64, 4096));
+  v.profile_inset = r.boolean("profile_inset", v.profile_inset);
+  v.profile_x_m = r.number("profile_x_m", v.profile_x_m, non_negative("m, along the pipe"));
+  v.bead_numbers = r.boolean("bead_numbers", v.bead_numbers);
+  v.saltation_markers = r.boolean("saltation_markers", v.saltation_markers);
+  v.scale_bar = r.boolean("scale_bar", v.scale_bar);
+  v.time_label = r.boolean("time_label", v.time_label);
+}
+
 void read_output(MapReader r, OutputSettings& o) {
   o.interval_s = r.number("interval_s", o.interval_s, positive("s"));
   o.png_frames = r.boolean("png_frames", o.png_frames);
   o.video = r.boolean("video", o.video);
   o.vtk = r.boolean("vtk", o.vtk);
   render::RenderOptions& v = o.render;
+  // The preset only changes defaults: keys given beside it still win.
+  if (r.choice("preset", {"none", "teaching"}, 0) == 1) v = render::teaching_preset(v);
   v.width = static_cast<int>(r.integer("width", v.width, 64, 8192));
   v.height = static_cast<int>(r.integer("height", v.height, 32, 8192));
   v.contour_levels = static_cast<int>(r.integer("contour_levels", v.contour_levels, 2, 256));
@@ -200,6 +216,7 @@ void read_output(MapReader r, OutputSettings& o) {
   v.velocity_vectors = r.boolean("velocity_vectors", v.velocity_vectors);
   v.trail_seconds = r.number("trail_s", v.trail_seconds, non_negative("s"));
   v.title = r.boolean("title", v.title);
+  read_teaching_overlays(r, v);
   o.video_options.fps = static_cast<int>(r.integer("fps", o.video_options.fps, 1, 240));
   o.video_options.bit_rate = r.number("bit_rate", o.video_options.bit_rate, positive("bits/s"));
 }
@@ -251,6 +268,9 @@ void check_consistency(MapReader& root, const Scene& s) {
   if (!(s.output.interval_s >= dt))
     root.problem("output", fmt::format("output.interval_s = {} is shorter than one step ({} s)",
                                        s.output.interval_s, dt));
+  if (s.output.render.profile_x_m > c.pipe.length_m)
+    root.problem("output", fmt::format("output.profile_x_m = {} m lies beyond the pipe's length "
+                                       "of {} m", s.output.render.profile_x_m, c.pipe.length_m));
   check_particles(root, s);
 }
 
@@ -282,6 +302,7 @@ Scene read_scene(YAML::Node root, const std::string& file, const std::vector<Sce
       scene.run.threads = static_cast<int>(run.integer("threads", scene.run.threads, 0, 1024));
     }
     read_output(r.section("output"), scene.output);
+    scene.output.render.plot_time_max_s = scene.run.duration_s;  // the plots' time axis
     if (problems.empty()) check_consistency(r, scene);
   }
   if (!problems.empty()) throw SceneError(problems.problems());

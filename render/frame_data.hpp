@@ -1,6 +1,7 @@
 // FrameData: the renderer's read-only view of one output instant (filled by the app from the engine).
 #pragma once
 
+#include <cmath>
 #include <span>
 #include <string>
 #include <vector>
@@ -14,7 +15,9 @@ struct ParticleGlyph {
   double radius_m = 0;
   // 0 = never saltated, 1 = first to saltate, 2 = second, ... (docs/method.md section 7)
   int saltation_order = 0;
-  double vx_m_s = 0, vy_m_s = 0;  // optional, written to .vtp only
+  double vx_m_s = 0, vy_m_s = 0;  // written to .vtp; vx is the live velocity plot's curve
+  double lift_m = 0;                // lowest point above the bottom wall (the live lift plot)
+  double first_saltation_time_s = -1;  // -1: not saltated (yet); the saltation marker's time
 };
 
 // The fluid on an nx x ny lattice: cell (i,j) centre at ((i+0.5)dx, (j+0.5)dx), walls at y = 0 and
@@ -29,6 +32,12 @@ struct FrameData {
   std::span<const double> density_kg_m3;      // optional (may be empty), .vti only
   std::span<const double> solid_fraction;     // optional (may be empty), .vti only
   std::vector<ParticleGlyph> particles;       // positions periodic in x in [0, nx*dx)
+  // For the live plots and the profile inset (optional): the bulk (cross-section mean) velocity,
+  // NaN when not known, and a reference profile u(y) on the rows j (size ny, or empty), e.g. the
+  // initial power law, drawn against the frame's own u(y) in the inset.
+  double bulk_velocity_m_s = NAN;
+  std::vector<double> reference_profile_m_s;
+  std::string reference_profile_name;
 
   double length_m() const { return nx * dx_m; }
   double height_m() const { return ny * dx_m; }

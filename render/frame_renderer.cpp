@@ -35,7 +35,10 @@
 #include <string>
 
 #include "render/colour_map.hpp"
+#include "render/frame_labels.hpp"
+#include "render/live_plots.hpp"
 #include "render/osmesa_context.hpp"
+#include "render/plot_history.hpp"
 #include "render/trail_history.hpp"
 
 // Register VTK's OpenGL and FreeType object factories (platform.md step 3): without them
@@ -64,10 +67,14 @@ struct FrameRenderer::Impl {
   RenderOptions options;
   OsmesaContext context;
   TrailHistory trails;
+  PlotHistory history;  // the live plots' curves so far
 
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkRenderer> frame_renderer;  // whole frame: background, title, colour bar
   vtkNew<vtkRenderer> pipe_renderer;   // the pipe section, its viewport keeps the aspect
+  vtkNew<vtkRenderer> overlay_renderer;  // labels over everything (keeps the colour buffer)
+  std::unique_ptr<LivePlots> plots;      // only when a plot or the inset is on
+  std::unique_ptr<FrameLabels> labels;   // only when a label (or the inset's line) is on
 
   vtkNew<vtkLookupTable> lut;
   // Speed on the cell centres plus one ghost ring (periodic in x, copied in y), so that the bands
@@ -108,17 +115,20 @@ struct FrameRenderer::Impl {
   double built_range_min = NAN, built_range_max = NAN;
 
   explicit Impl(RenderOptions opts)
-      : options(std::move(opts)), context(options.width, options.height),
+      : options(std::move(opts)), context(options.width, options.frame_height()),
         trails(options.trail_seconds) {
     if (options.width < 16 || options.height < 16) {
       throw std::invalid_argument("RenderOptions: width and height must be at least 16 pixels");
+    }
+    if (options.any_plot() && options.plot_height < 64) {
+      throw std::invalid_argument("RenderOptions: plot_height must be at least 64 pixels");
     }
     if (options.contour_levels < 2) {
       throw std::invalid_argument("RenderOptions: contour_levels must be at least 2");
     }
     sample_colour_map(options.colour_map, 0);  // throws on an unknown name
 
-    window->SetSize(options.width, options.height);
+    window->SetSize(options.width, options.frame_height());
     window->SetOwnContext(false);
     window->SetReadyForRendering(true);
     window->SetIsCurrent(true);
@@ -247,36 +257,48 @@ struct FrameRenderer::Impl {
     title->GetTextProperty()->ShadowOff();
     title->SetVisibility(options.title);
     frame_renderer->AddActor2D(title);
+
+    if (options.any_plot()) plots = std::make_unique<LivePlots>(options, frame_renderer);
+    if (options.bead_numbers || options.saltation_markers || options.scale_bar ||
+        options.time_label || options.profile_inset) {
+      overlay_renderer->SetPreserveColorBuffer(1);  // drawn over the frame, not instead of it
+      overlay_renderer->InteractiveOff();
+      window->AddRenderer(overlay_renderer);
+      labels = std::make_unique<FrameLabels>(options, overlay_renderer);
+    }
     layout();
   }
 
   ~Impl() { context.make_current(); }  // VTK releases its GL objects in the member destructors
 
-  // Screen layout: title strip on top, colour bar on the right, pipe (aspect kept) in the rest.
+  // Screen layout: title strip on top, colour bar on the right, pipe (aspect kept) in the rest
+  // of the top `height` pixels; the plot strip, when on, below them.
   void layout() {
     const int w = options.width, h = options.height;
+    strip_px = options.any_plot() ? options.plot_height : 0;
+    const double total = options.frame_height();
     const int title_px = options.title ? std::clamp(h / 10, 14, 40) : 0;
     const int bar_px = options.colour_bar ? std::clamp(w / 14, 60, 140) : 0;
     title->GetTextProperty()->SetFontSize(std::max(10, int(title_px * 0.7)));
-    title->SetDisplayPosition(8, h - title_px + std::max(1, title_px / 7));
+    title->SetDisplayPosition(8, strip_px + h - title_px + std::max(1, title_px / 7));
     const int label_px = std::clamp(h / 22, 9, 18);
     colour_bar->GetLabelTextProperty()->SetFontSize(label_px);
     colour_bar->GetTitleTextProperty()->SetFontSize(label_px + 2);
-    colour_bar->SetPosition(double(w - bar_px + 4) / w, 0.04);
-    colour_bar->SetPosition2(double(bar_px - 8) / w, double(h - title_px) / h - 0.06);
+    colour_bar->SetPosition(double(w - bar_px + 4) / w, (strip_px + 0.04 * h) / total);
+    colour_bar->SetPosition2(double(bar_px - 8) / w, (h - title_px - 0.06 * h) / total);
     colour_bar->SetBarRatio(0.3);
     avail_w = w - bar_px - 4;
     avail_h = h - title_px;
   }
-  int avail_w = 0, avail_h = 0;
+  int avail_w = 0, avail_h = 0, strip_px = 0;
   double pipe_x0_px = 0, pipe_y0_px = 0;  // where (0, 0) m lands, OpenGL pixels from bottom-left
 
   void place_pipe(const FrameData& f) {
     const double L = f.length_m(), H = f.height_m();
     pixels_per_m = std::min(double(avail_w - 4) / L, double(avail_h - 2 * kWallPx - 4) / H);
     const double pw = L * pixels_per_m, ph = H * pixels_per_m + 2 * kWallPx;
-    const double x0 = 2 + (avail_w - 4 - pw) / 2, y0 = (avail_h - ph) / 2;
-    const double W = options.width, Hh = options.height;
+    const double x0 = 2 + (avail_w - 4 - pw) / 2, y0 = strip_px + (avail_h - ph) / 2;
+    const double W = options.width, Hh = options.frame_height();
     pipe_renderer->SetViewport(x0 / W, y0 / Hh, (x0 + pw) / W, (y0 + ph) / Hh);
     pipe_x0_px = x0;
     pipe_y0_px = y0 + kWallPx;
@@ -479,6 +501,9 @@ struct FrameRenderer::Impl {
     update_field(f);
     update_particles(f);
     update_trails(f);
+    if (plots || labels) history.record(f);
+    if (plots) plots->update(history, f, range(f).second);
+    if (labels) labels->update(f, {pipe_x0_px, pipe_y0_px, pixels_per_m});
     if (options.title) {
       char text[512];
       std::snprintf(text, sizeof text, "%s \xE2\x80\x94 t = %.3f s \xE2\x80\x94 V = %.1f m/s",
@@ -490,7 +515,7 @@ struct FrameRenderer::Impl {
   }
 
   Image read_back() {
-    const int w = options.width, h = options.height;
+    const int w = options.width, h = options.frame_height();
     vtkNew<vtkUnsignedCharArray> data;
     window->GetPixelData(0, 0, w - 1, h - 1, /*front=*/0, data, /*right=*/0);
     Image img(w, h);
@@ -513,10 +538,13 @@ std::pair<double, double> FrameRenderer::velocity_range(const FrameData& frame) 
   return impl_->range(frame);
 }
 const RenderOptions& FrameRenderer::options() const { return impl_->options; }
-void FrameRenderer::clear_trails() { impl_->trails.clear(); }
+void FrameRenderer::clear_trails() {
+  impl_->trails.clear();
+  impl_->history.clear();
+}
 std::array<double, 2> FrameRenderer::to_pixel(double x_m, double y_m) const {
   return {impl_->pipe_x0_px + x_m * impl_->pixels_per_m,
-          impl_->options.height - (impl_->pipe_y0_px + y_m * impl_->pixels_per_m)};
+          impl_->options.frame_height() - (impl_->pipe_y0_px + y_m * impl_->pixels_per_m)};
 }
 
 }  // namespace pf::render

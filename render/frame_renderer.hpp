@@ -25,13 +25,15 @@ class FrameRenderer {
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   // Draws the frame: velocity-magnitude bands, iso-lines, walls, particle disks (periodic images
-  // across the seam included), trails, colour bar in m/s and the title. Also records the particle
-  // positions for trails when trails are on. Throws std::invalid_argument on inconsistent sizes.
+  // across the seam included), trails, colour bar in m/s and the title, and the teaching plots
+  // and labels that are on (RenderOptions). Also records what trails and plots need of the past.
+  // The image is options.width x options.frame_height(). Throws std::invalid_argument on inconsistent sizes.
   Image render(const FrameData& frame);
 
   // The velocity-colour range [min, max] in m/s the frame would be drawn with.
   std::pair<double, double> velocity_range(const FrameData& frame) const;
   const RenderOptions& options() const;
+  // Forgets the past frames: trails and the live plots' curves (e.g. between different runs).
   void clear_trails();
   // Image coordinates (column, row from the top, in pixels) of a point of the pipe section in the
   // last rendered frame, e.g. to find a particle in a test.

@@ -27,6 +27,7 @@
 #include <string>
 
 #include "render/osmesa_context.hpp"
+#include "render/text_style.hpp"
 
 // Factories (platform.md step 3). FrameRenderer registers the first two as well, but its object
 // file is only linked into programs that use it; charts alone need their own. Without
@@ -137,15 +138,6 @@ std::pair<int, int> quiet_corner(const ChartSpec& spec, const Bounds& b) {
       std::min_element(hits.begin(), hits.end()) - hits.begin();  // ties: top-right first
   return {best % 2 == 0 ? vtkChartLegend::RIGHT : vtkChartLegend::LEFT,
           best < 2 ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM};
-}
-
-void plain_text(vtkTextProperty* tp, int size_px, bool bold) {
-  tp->SetColor(0, 0, 0);
-  tp->SetFontFamilyToArial();
-  tp->SetFontSize(size_px);
-  tp->SetBold(bold);
-  tp->ItalicOff();
-  tp->ShadowOff();
 }
 
 }  // namespace

@@ -36,7 +36,43 @@ struct RenderOptions {
   bool title = true;
   bool colour_bar = true;
   bool particle_outline = true;  // thin white ring so that a red disk shows on the red core
+
+  // Teaching overlays (issue 15), all off by default; scenes/SCHEMA.md `output` documents them.
+  // Live plots in a strip of plot_height pixels added under the picture (the frame is then
+  // width x (height + plot_height)), growing with each frame: every bead's vx(t) in its
+  // saltation colour, the bulk velocity(t) on the same axes, each bead's lift(t) beside them.
+  bool plot_bead_velocity = false;
+  bool plot_bulk_velocity = false;
+  bool plot_lift = false;
+  int plot_height = 240;
+  // Time axis of the plots: [0, plot_time_max_s] so that the curves grow left to right (the app
+  // sets the run's duration); 0 or a time beyond it: the axis follows the latest time.
+  double plot_time_max_s = 0;
+  // The velocity profile u(y) at x = profile_x_m (negative: mid-length) against the frame's
+  // reference profile, as an inset at the right end of the plot strip; a dashed line in the pipe
+  // marks where it is taken.
+  bool profile_inset = false;
+  double profile_x_m = -1;
+  // Labels in the picture: each bead's number; a saltated bead's label in its saltation colour
+  // with the time it first saltated (and a marker on its velocity curve); a scale bar in mm; the
+  // simulated time in the pipe's corner.
+  bool bead_numbers = false;
+  bool saltation_markers = false;
+  bool scale_bar = false;
+  bool time_label = false;
+
+  bool any_plot() const { return plot_bead_velocity || plot_bulk_velocity || plot_lift || profile_inset; }
+  int frame_height() const { return height + (any_plot() ? plot_height : 0); }
 };
+
+// The `teaching` preset (output.preset): every plot and label above on, trails of 0.2 s.
+inline RenderOptions teaching_preset(RenderOptions o) {
+  o.plot_bead_velocity = o.plot_bulk_velocity = o.plot_lift = true;
+  o.profile_inset = true;
+  o.bead_numbers = o.saltation_markers = o.scale_bar = o.time_label = true;
+  o.trail_seconds = 0.2;
+  return o;
+}
 
 struct VideoOptions {
   int fps = 25;

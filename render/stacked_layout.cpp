@@ -37,7 +37,10 @@ StackedLayout::StackedLayout(RenderOptions panel, int gap_px)
 Image StackedLayout::render(std::span<const FrameData> panels) {
   std::vector<Image> images;
   images.reserve(panels.size());
-  for (const FrameData& f : panels) images.push_back(renderer_.render(f));
+  for (const FrameData& f : panels) {
+    renderer_.clear_trails();  // each panel is another run: no curves carried over
+    images.push_back(renderer_.render(f));
+  }
   return stack_images(images, gap_px_);
 }
 

@@ -39,6 +39,15 @@ TestPattern::TestPattern(const TestPatternOptions& o) {
   frame.uy_m_s = uy;
   frame.density_kg_m3 = density;
   frame.solid_fraction = solid_fraction;
+  // The field's mean is V (the vortex adds none); the bulk velocity drops 10 % over ~0.1 s as if
+  // the beads took momentum, so that its curve is not flat.
+  frame.bulk_velocity_m_s = V * (1 - 0.1 * (1 - std::exp(-o.time_s / 0.1)));
+  frame.reference_profile_name = "1/7 power law";
+  for (int j = 0; j < ny; ++j) {
+    const double y = (j + 0.5) * o.dx_m;
+    frame.reference_profile_m_s.push_back(
+        u_max * std::pow(std::max(0.0, 1 - std::abs(2 * y / H - 1)), 1.0 / 7.0));
+  }
   if (!o.particles) return;
   // Five beads of 12-20 mm, saltation orders 0..4; the last one straddles the periodic seam.
   struct P { double x, y, d; int order; };
@@ -48,7 +57,18 @@ TestPattern::TestPattern(const TestPatternOptions& o) {
   for (const P& b : beads) {
     const double scale = L / 0.5;
     const double x = std::fmod(b.x * scale + 0.6 * V * o.time_s, L);
-    frame.particles.push_back({id++, x, b.y * H / 0.1, b.d / 2, b.order, 0.6 * V, 0});
+    ParticleGlyph g{id, x, b.y * H / 0.1, b.d / 2, b.order, 0.6 * V, 0};
+    g.lift_m = g.y_m - g.radius_m;
+    if (b.order > 0) g.first_saltation_time_s = 0.05 * b.order;
+    if (o.beads_in_time) {
+      g.vx_m_s = V * (0.3 + 0.1 * id) * (1 - std::exp(-o.time_s / 0.08));
+      if (o.time_s < g.first_saltation_time_s) {
+        g.saltation_order = 0;
+        g.first_saltation_time_s = -1;
+      }
+    }
+    frame.particles.push_back(g);
+    ++id;
   }
   // Solid fraction 1 inside each bead, for the .vti output.
   for (const ParticleGlyph& p : frame.particles) {

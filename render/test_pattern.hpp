@@ -14,6 +14,10 @@ struct TestPatternOptions {
   double flow_velocity_m_s = 1.0;  // mean velocity V of the profile
   double time_s = 0.0;             // the vortex and particles advance with time
   bool particles = true;
+  // For the live plots: bead k (saltation order k in the still pattern) accelerates as
+  // vx = V (0.3 + 0.1 k)(1 - exp(-t / 0.08 s)) and first saltates at t = 0.05 k s (order 0
+  // before). Positions still advance at 0.6 V, so the still frames are unchanged.
+  bool beads_in_time = false;
 };
 
 // Owns the field arrays that its FrameData's spans point to: movable, not copyable.
