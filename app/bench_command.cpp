@@ -78,6 +78,10 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
       simulation.nx(), simulation.ny(), simulation.fluid().collision(), request.min_seconds);
 
   const std::optional<FrameCost> frame_cost = measure_frame_cost(simulation, scene, 20);
+  // The same frames with the teaching preset's plots and labels (issue 15), in the same minute.
+  Scene teaching = scene;
+  teaching.output.render = render::teaching_preset(scene.output.render);
+  const std::optional<FrameCost> teaching_cost = measure_frame_cost(simulation, teaching, 20);
   const double step_s = seconds / request.coupled_steps;
   // Frames per simulated second at the scene's output interval.
   const double frames_per_sim_s = 1.0 / scene.output.interval_s;
@@ -109,6 +113,15 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
                                  {"frame_ms", 1e3 * frame_s},
                                  {"render_overhead_at_output_interval",
                                   frame_s * frames_per_sim_s / (step_s * steps_per_sim_s)}});
+  }
+  if (frame_cost && teaching_cost) {
+    const auto total = [](const FrameCost& c) { return c.render_s + c.png_s + c.encode_s; };
+    const double run_s = step_s * steps_per_sim_s + total(*frame_cost) * frames_per_sim_s;
+    result.update(nlohmann::json{
+        {"teaching_frame_height", teaching.output.render.frame_height()},
+        {"teaching_frame_ms", 1e3 * total(*teaching_cost)},
+        {"teaching_added_to_run",
+         (total(*teaching_cost) - total(*frame_cost)) * frames_per_sim_s / run_s}});
   }
   return result;
 }
@@ -198,6 +211,12 @@ int bench_command(const BenchRequest& request) {
             c["frame_width"].get<int>(), c["frame_height"].get<int>(), c["render_ms"].get<double>(),
             c["png_ms"].get<double>(), c["encode_ms"].get<double>(), c["frame_ms"].get<double>(),
             100 * c["render_overhead_at_output_interval"].get<double>());
+        if (c.contains("teaching_frame_ms"))
+          fmt::print("  teaching preset frame {}x{}: {:.1f} ms; it adds {:.1f}% to the run's wall "
+                     "time at the scene's output interval\n",
+                     c["frame_width"].get<int>(), c["teaching_frame_height"].get<int>(),
+                     c["teaching_frame_ms"].get<double>(),
+                     100 * c["teaching_added_to_run"].get<double>());
       }
     } catch (const SceneError& e) {
       fmt::print(stderr, "error: {}\n", e.what());

@@ -43,6 +43,17 @@ std::unique_ptr<FilmRecorder> make_film_recorder(const std::string& out_dir,
 // The PNGs stacked top to bottom into one picture. False when nothing could be drawn.
 bool write_stacked_png(const std::vector<std::string>& png_paths, const std::string& out_path);
 
+// A comparison film: frame k of every run (run_dirs[i]/frames/frame_00000k.png) stacked top to
+// bottom under its label, for every k up to the longest run (a shorter run holds its last
+// frame), into mp4_path, and the middle frame as still_png; with png_dir, every film frame as
+// png_dir/frame_00000k.png too (lossless, unlike the MP4). Returns the frames written; nullopt
+// without the renderer. Throws std::runtime_error naming a run without frames.
+std::optional<long> write_comparison_film(const std::vector<std::string>& run_dirs,
+                                          const std::vector<std::string>& labels,
+                                          const std::string& mp4_path, const std::string& still_png,
+                                          const std::string& png_dir,
+                                          const render::VideoOptions& video);
+
 // A line chart as PNG. False when nothing could be drawn.
 bool write_chart_png(const render::ChartSpec& spec, const std::string& out_path);
 

@@ -33,6 +33,13 @@ std::unique_ptr<FilmRecorder> make_film_recorder(const std::string&, const std::
 
 bool write_stacked_png(const std::vector<std::string>&, const std::string&) { return false; }
 
+std::optional<long> write_comparison_film(const std::vector<std::string>&,
+                                          const std::vector<std::string>&, const std::string&,
+                                          const std::string&, const std::string&,
+                                          const render::VideoOptions&) {
+  return std::nullopt;
+}
+
 bool write_chart_png(const render::ChartSpec&, const std::string&) { return false; }
 
 int compare_images_command(const std::string&, const std::string&, double, const std::string&) {

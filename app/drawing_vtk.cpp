@@ -1,10 +1,13 @@
 // The drawing seam with the renderer: VTK on OSMesa, PNG, H.264 (see drawing.hpp).
 #include <chrono>
+#include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 
 #include "app/drawing.hpp"
 #include "app/frame_adapter.hpp"
 #include "engine/sim/simulation.hpp"
+#include "render/comparison_layout.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/image.hpp"
 #include "render/image_compare.hpp"
@@ -49,6 +52,56 @@ bool write_stacked_png(const std::vector<std::string>& png_paths, const std::str
   if (panels.empty()) return false;
   render::write_png(render::stack_images(panels, 4), out_path);
   return true;
+}
+
+namespace {
+
+// How many frames run_dir/frames holds: frame_000000.png, frame_000001.png, ... without a hole.
+long count_frames(const std::filesystem::path& run_dir) {
+  long n = 0;
+  while (std::filesystem::exists(run_dir / "frames" / render::RunRecorder::frame_file_name(n))) ++n;
+  return n;
+}
+
+}  // namespace
+
+std::optional<long> write_comparison_film(const std::vector<std::string>& run_dirs,
+                                          const std::vector<std::string>& labels,
+                                          const std::string& mp4_path, const std::string& still_png,
+                                          const std::string& png_dir,
+                                          const render::VideoOptions& video) {
+  std::vector<long> counts;
+  long frames = 0;
+  for (const std::string& dir : run_dirs) {
+    counts.push_back(count_frames(dir));
+    if (counts.back() == 0)
+      throw std::runtime_error(dir + "/frames holds no frame_000000.png: run it with "
+                               "output.png_frames: true");
+    frames = std::max(frames, counts.back());
+  }
+  render::ComparisonLayout layout(labels);
+  std::optional<render::VideoWriter> writer;
+  std::vector<render::Image> panels(run_dirs.size());
+  for (long k = 0; k < frames; ++k) {
+    for (std::size_t r = 0; r < run_dirs.size(); ++r) {
+      const long index = std::min(k, counts[r] - 1);
+      if (index == k || panels[r].empty())  // a finished run's last frame is read once
+        panels[r] = render::read_png(
+            (std::filesystem::path(run_dirs[r]) / "frames" / render::RunRecorder::frame_file_name(index))
+                .string());
+    }
+    const render::Image frame = layout.compose(panels);
+    if (!writer) writer.emplace(mp4_path, frame.width, frame.height, video);
+    writer->write(frame);
+    if (k == frames / 2) render::write_png(frame, still_png);
+    if (!png_dir.empty()) {
+      std::filesystem::create_directories(png_dir);
+      render::write_png(frame,
+                        (std::filesystem::path(png_dir) / render::RunRecorder::frame_file_name(k)).string());
+    }
+  }
+  writer->close();
+  return frames;
 }
 
 bool write_chart_png(const render::ChartSpec& spec, const std::string& out_path) {

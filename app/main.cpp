@@ -1,4 +1,4 @@
-// The pipeflow command line: run, resume, check, sweep, study, bench, compare.
+// The pipeflow command line: run, resume, check, sweep, film, study, bench, compare.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -8,6 +8,7 @@
 #include "app/bench_command.hpp"
 #include "app/check_command.hpp"
 #include "app/drawing.hpp"
+#include "app/film_command.hpp"
 #include "app/run_command.hpp"
 #include "app/scene_error.hpp"
 #include "app/study_command.hpp"
@@ -61,6 +62,22 @@ int run_cli(int argc, char** argv) {
   sweep_cmd->add_option("--threads", sweep.threads_per_case, "OpenMP threads per case (default: cores / jobs)");
   sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "No progress output");
 
+  sweep_cmd->add_flag("--film", sweep.film,
+                      "Also write DIR/film.mp4: the cases' frames stacked, each labelled by its values");
+
+  pf::app::FilmRequest film;
+  CLI::App* film_cmd = cli.add_subcommand(
+      "film", "Comparison film: scenes run together (or finished run folders) stacked frame by frame");
+  film_cmd->add_option("inputs", film.inputs, "Scene files to run, or finished run folders (two or more)")
+      ->required();
+  film_cmd->add_option("--label", film.labels, "Label of each input, in order (default: name and V)");
+  film_cmd->add_option("--set", film.overrides, "Override a scene key of every scene run: KEY.PATH=VALUE");
+  film_cmd->add_option("--out", film.out_dir, "Output folder: film.mp4, film.png, the runs")
+      ->capture_default_str();
+  film_cmd->add_option("--jobs,-j", film.jobs, "Scenes run at once (default: all)");
+  film_cmd->add_flag("--png-frames", film.png_frames, "Also write DIR/film_frames/: the film frames as PNG (lossless)");
+  film_cmd->add_flag("--quiet,-q", film.quiet, "No progress output");
+
   pf::app::BenchRequest bench;
   CLI::App* bench_cmd = cli.add_subcommand("bench", "Fluid-kernel MLUPS against the memory-bandwidth limit");
   bench_cmd->add_option("--size", bench.sizes, "Lattice WxH (repeatable; default 500x100 2000x400 8000x1600)");
@@ -111,6 +128,10 @@ int run_cli(int argc, char** argv) {
   if (*sweep_cmd) {
     sweep.executable = self_path(argv[0]);
     return pf::app::sweep_command(sweep);
+  }
+  if (*film_cmd) {
+    film.executable = self_path(argv[0]);
+    return pf::app::film_command(film);
   }
   if (*study_cmd) {
     if (study.out_dir.empty()) study.out_dir = study.quick ? "studies-quick" : "studies";

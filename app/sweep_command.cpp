@@ -12,6 +12,7 @@
 #include "app/atomic_file.hpp"
 #include "app/case_runner.hpp"
 #include "app/drawing.hpp"
+#include "app/film_command.hpp"
 #include "app/json_file.hpp"
 #include "app/mpi_session.hpp"
 #include "app/run_command.hpp"
@@ -88,6 +89,20 @@ void write_stacked_picture(const std::vector<SweepCase>& cases, const std::strin
   write_stacked_png(last_frames, (fs::path(out_dir) / "sweep.png").string());
 }
 
+// The cases' frames stacked in case order, each labelled by its varied values.
+int write_case_film(const std::vector<SweepAxis>& axes, const std::vector<SweepCase>& cases,
+                    const std::string& out_dir, bool quiet) {
+  std::vector<std::string> dirs, labels;
+  for (const SweepCase& c : cases) {
+    dirs.push_back((fs::path(out_dir) / c.folder).string());
+    std::string label = c.folder + ":";
+    for (std::size_t a = 0; a < axes.size(); ++a)
+      label += fmt::format("{} {} = {}", a ? "," : "", axes[a].key_path, c.values[a]);
+    labels.push_back(label);
+  }
+  return write_run_film(dirs, labels, out_dir, false, quiet);
+}
+
 }  // namespace
 
 int sweep_command(const SweepRequest& request) {
@@ -149,6 +164,7 @@ int sweep_command(const SweepRequest& request) {
       worst = std::max(worst, 1);
     }
     if (!request.quiet) fmt::print(stderr, "wrote {}/sweep.csv\n", out_dir);
+    if (request.film) worst = std::max(worst, write_case_film(axes, cases, out_dir, request.quiet));
   }
   return worst;
 }

@@ -15,6 +15,7 @@ struct SweepRequest {
   int jobs = 0;              // local parallel cases; 0: number of cores
   int threads_per_case = 0;  // OpenMP threads of each case; 0: cores / jobs (results do not depend on it)
   bool quiet = false;
+  bool film = false;  // also DIR/film.mp4: the cases' frames stacked (`pipeflow film`)
   std::string executable;  // this program, to start local cases with
 };
 

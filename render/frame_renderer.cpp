@@ -37,6 +37,7 @@
 #include "render/colour_map.hpp"
 #include "render/frame_labels.hpp"
 #include "render/live_plots.hpp"
+#include "render/offscreen_window.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/plot_history.hpp"
 #include "render/trail_history.hpp"
@@ -128,13 +129,7 @@ struct FrameRenderer::Impl {
     }
     sample_colour_map(options.colour_map, 0);  // throws on an unknown name
 
-    window->SetSize(options.width, options.frame_height());
-    window->SetOwnContext(false);
-    window->SetReadyForRendering(true);
-    window->SetIsCurrent(true);
-    window->SetSupportsOpenGL(1);
-    window->SetIsDirect(1);
-    window->SetMultiSamples(0);
+    configure_offscreen_window(window, options.width, options.frame_height());
     window->SetNumberOfLayers(1);
     window->AddRenderer(frame_renderer);
     window->AddRenderer(pipe_renderer);
@@ -511,19 +506,7 @@ struct FrameRenderer::Impl {
       title->SetInput(text);
     }
     window->Render();
-    return read_back();
-  }
-
-  Image read_back() {
-    const int w = options.width, h = options.frame_height();
-    vtkNew<vtkUnsignedCharArray> data;
-    window->GetPixelData(0, 0, w - 1, h - 1, /*front=*/0, data, /*right=*/0);
-    Image img(w, h);
-    const unsigned char* src = data->GetPointer(0);
-    for (int y = 0; y < h; ++y) {  // OpenGL rows run bottom-up
-      std::copy_n(src + std::size_t(h - 1 - y) * w * 3, std::size_t(w) * 3, img.rgb.data() + std::size_t(y) * w * 3);
-    }
-    return img;
+    return read_back(window, options.width, options.frame_height());
   }
 };
 

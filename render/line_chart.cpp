@@ -26,6 +26,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/offscreen_window.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/text_style.hpp"
 
@@ -163,13 +164,7 @@ Image render_line_chart(const ChartSpec& spec) {
   OsmesaContext context(w, h);
 
   vtkNew<vtkGenericOpenGLRenderWindow> window;
-  window->SetSize(w, h);
-  window->SetOwnContext(false);
-  window->SetReadyForRendering(true);
-  window->SetIsCurrent(true);
-  window->SetSupportsOpenGL(1);
-  window->SetIsDirect(1);
-  window->SetMultiSamples(0);
+  configure_offscreen_window(window, w, h);
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1, 1, 1);
   window->AddRenderer(renderer);
@@ -250,16 +245,7 @@ Image render_line_chart(const ChartSpec& spec) {
   }
 
   window->Render();
-
-  vtkNew<vtkUnsignedCharArray> data;
-  window->GetPixelData(0, 0, w - 1, h - 1, /*front=*/0, data, /*right=*/0);
-  Image img(w, h);
-  const unsigned char* src = data->GetPointer(0);
-  for (int y = 0; y < h; ++y) {  // OpenGL rows run bottom-up
-    std::copy_n(src + std::size_t(h - 1 - y) * w * 3, std::size_t(w) * 3,
-                img.rgb.data() + std::size_t(y) * w * 3);
-  }
-  return img;
+  return read_back(window, w, h);
 }
 
 void write_line_chart_png(const ChartSpec& spec, const std::string& path) {

@@ -65,12 +65,13 @@ struct RenderOptions {
   int frame_height() const { return height + (any_plot() ? plot_height : 0); }
 };
 
-// The `teaching` preset (output.preset): every plot and label above on, trails of 0.2 s.
+// The `teaching` preset (output.preset): every plot and label above on, trails of 0.05 s (a
+// bead at 2 m/s draws 10 cm).
 inline RenderOptions teaching_preset(RenderOptions o) {
   o.plot_bead_velocity = o.plot_bulk_velocity = o.plot_lift = true;
   o.profile_inset = true;
   o.bead_numbers = o.saltation_markers = o.scale_bar = o.time_label = true;
-  o.trail_seconds = 0.2;
+  o.trail_seconds = 0.05;
   return o;
 }
 

@@ -35,10 +35,14 @@ RunRecorder::~RunRecorder() {
   }
 }
 
-std::filesystem::path RunRecorder::frame_path(long index) const {
+std::string RunRecorder::frame_file_name(long index) {
   char name[64];
   std::snprintf(name, sizeof name, "frame_%06ld.png", index);
-  return output_dir_ / "frames" / name;
+  return name;
+}
+
+std::filesystem::path RunRecorder::frame_path(long index) const {
+  return output_dir_ / "frames" / frame_file_name(index);
 }
 
 void RunRecorder::record(const FrameData& frame) {

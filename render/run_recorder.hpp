@@ -50,6 +50,8 @@ class RunRecorder {
   long frames_recorded() const { return frames_; }
   std::filesystem::path video_path() const { return output_dir_ / (video_stem_ + ".mp4"); }
   std::filesystem::path frame_path(long index) const;
+  // frame_000123.png: the name of frame `index` under <output_dir>/frames.
+  static std::string frame_file_name(long index);
   // The last frame drawn (empty before the first record), e.g. for a README picture.
   const Image& last_image() const { return last_; }
 

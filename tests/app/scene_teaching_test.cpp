@@ -23,7 +23,7 @@ TEST(SceneTeaching, PresetSwitchesTheOverlaysOnAndKeysBesideItWin) {
   EXPECT_TRUE(v.plot_bead_velocity && v.plot_bulk_velocity && v.profile_inset);
   EXPECT_FALSE(v.plot_lift);
   EXPECT_TRUE(v.bead_numbers && v.saltation_markers && v.scale_bar && v.time_label);
-  EXPECT_DOUBLE_EQ(v.trail_seconds, 0.2);
+  EXPECT_DOUBLE_EQ(v.trail_seconds, 0.05);
   EXPECT_DOUBLE_EQ(v.plot_time_max_s, 0.4);  // the plots' time axis spans the run
   EXPECT_EQ(v.frame_height(), v.height + v.plot_height);
   const nlohmann::json echo = scene_to_json(s);
