@@ -43,6 +43,11 @@ std::unique_ptr<FilmRecorder> make_film_recorder(const std::string& out_dir,
 // The PNGs stacked top to bottom into one picture. False when nothing could be drawn.
 bool write_stacked_png(const std::vector<std::string>& png_paths, const std::string& out_path);
 
+// The PNGs stacked top to bottom, each under its label (ComparisonLayout), into one picture.
+// False when nothing could be drawn.
+bool write_labelled_stack_png(const std::vector<std::string>& png_paths,
+                              const std::vector<std::string>& labels, const std::string& out_path);
+
 // A comparison film: frame k of every run (run_dirs[i]/frames/frame_00000k.png) stacked top to
 // bottom under its label, for every k up to the longest run (a shorter run holds its last
 // frame), into mp4_path, and the middle frame as still_png; with png_dir, every film frame as

@@ -33,6 +33,11 @@ std::unique_ptr<FilmRecorder> make_film_recorder(const std::string&, const std::
 
 bool write_stacked_png(const std::vector<std::string>&, const std::string&) { return false; }
 
+bool write_labelled_stack_png(const std::vector<std::string>&, const std::vector<std::string>&,
+                              const std::string&) {
+  return false;
+}
+
 std::optional<long> write_comparison_film(const std::vector<std::string>&,
                                           const std::vector<std::string>&, const std::string&,
                                           const std::string&, const std::string&,

@@ -54,6 +54,16 @@ bool write_stacked_png(const std::vector<std::string>& png_paths, const std::str
   return true;
 }
 
+bool write_labelled_stack_png(const std::vector<std::string>& png_paths,
+                              const std::vector<std::string>& labels, const std::string& out_path) {
+  if (png_paths.empty()) return false;
+  std::vector<render::Image> panels;
+  for (const std::string& path : png_paths) panels.push_back(render::read_png(path));
+  render::ComparisonLayout layout(labels);
+  render::write_png(layout.compose(panels), out_path);
+  return true;
+}
+
 namespace {
 
 // How many frames run_dir/frames holds: frame_000000.png, frame_000001.png, ... without a hole.

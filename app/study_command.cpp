@@ -13,6 +13,7 @@
 #include "app/atomic_file.hpp"
 #include "app/drawing.hpp"
 #include "app/scene_error.hpp"
+#include "app/study_panels.hpp"
 #include "engine/diag/linear_fit.hpp"
 #include "render/line_chart.hpp"
 
@@ -105,6 +106,33 @@ class Report {
     if (!write_stacked_png(last_frames, (dir_ / png_name).string())) return;
     text_ += fmt::format("![{0}]({1})\n\n*{0}*\n\n", caption, png_name);
   }
+  // A study figure panel: the frames given stacked, each under its label.
+  void panels(const std::string& png_name, const std::vector<std::optional<PanelFrame>>& frames,
+              const std::string& caption) {
+    std::vector<std::string> pngs, labels;
+    for (const auto& f : frames) {
+      if (!f) continue;
+      pngs.push_back(f->png);
+      labels.push_back(f->label);
+    }
+    if (!write_labelled_stack_png(pngs, labels, (dir_ / png_name).string())) return;
+    text_ += fmt::format("![{0}]({1})\n\n*{0}*\n\n", caption, png_name);
+  }
+  // Figure 9/10 style: the beads of one case at five times, and every case at mid-run.
+  void figure_panels(const std::vector<CaseResult>& results, const CaseResult& one,
+                     const std::string& one_label,
+                     const std::function<std::string(const CaseResult&)>& case_label) {
+    const double end_s = one.times_s.empty() ? 0.0 : one.times_s.back();
+    std::vector<std::optional<PanelFrame>> in_time;
+    for (double t : panel_times(end_s, 5))
+      in_time.push_back(case_frame_at(one, t, fmt::format("{}, t = {:.2f} s", one_label, t)));
+    panels("panels_in_time.png", in_time, "The beads of " + one_label + " at five times");
+    std::vector<std::optional<PanelFrame>> at_once;
+    for (const CaseResult& r : results)
+      at_once.push_back(case_frame_at(r, end_s / 2, fmt::format("{}, t = {:.2f} s", case_label(r),
+                                                                end_s / 2)));
+    panels("panels_mid_run.png", at_once, "Every case half-way through the run");
+  }
   void finish() {
     write_file_atomically((dir_ / "report.md").string(), text_);
     if (!cases_.settings().quiet) fmt::print(stderr, "wrote {}\n", (dir_ / "report.md").string());
@@ -192,6 +220,9 @@ int validation_study(StudyCases& cases) {
                   velocity_curve(study, "study scene (5 beads, no pump)")});
   report.chart("velocity.png", chart);
   report.stacked("final_frame.png", {lab, study}, "Final frames: the lab scene above, the study's below");
+  report.figure_panels({lab, study}, study, "the study scene", [](const CaseResult& r) {
+    return std::string(r.key.scene_path.empty() ? "study scene" : "lab scene");
+  });
   report.finish();
   return code;
 }
@@ -212,6 +243,10 @@ int picture_sweep(StudyCases& cases, const std::string& name, const std::string&
   report.stacked("stacked.png", results,
                  "Final frames, " + varied + " rising from top to bottom; particles coloured by "
                  "saltation order (1st red, 2nd yellow, 3rd green, never black)");
+  const auto label = [](const CaseResult& r) {
+    return fmt::format("d = {} mm, V = {:g} m/s", mm(r.key.diameter_m), r.key.velocity_m_s);
+  };
+  report.figure_panels(results, results.back(), label(results.back()), label);
   report.finish();
   return code;
 }

@@ -35,12 +35,6 @@ RunRecorder::~RunRecorder() {
   }
 }
 
-std::string RunRecorder::frame_file_name(long index) {
-  char name[64];
-  std::snprintf(name, sizeof name, "frame_%06ld.png", index);
-  return name;
-}
-
 std::filesystem::path RunRecorder::frame_path(long index) const {
   return output_dir_ / "frames" / frame_file_name(index);
 }

@@ -2,6 +2,7 @@
 // Execute): PNG frame, MP4 frame, VTK data.
 #pragma once
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -50,8 +51,13 @@ class RunRecorder {
   long frames_recorded() const { return frames_; }
   std::filesystem::path video_path() const { return output_dir_ / (video_stem_ + ".mp4"); }
   std::filesystem::path frame_path(long index) const;
-  // frame_000123.png: the name of frame `index` under <output_dir>/frames.
-  static std::string frame_file_name(long index);
+  // frame_000123.png: the name of frame `index` under <output_dir>/frames. Inline: the app names
+  // frames in a build without the renderer too.
+  static std::string frame_file_name(long index) {
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%06ld.png", index);
+    return name;
+  }
   // The last frame drawn (empty before the first record), e.g. for a README picture.
   const Image& last_image() const { return last_; }
 

@@ -1,0 +1,29 @@
+// case_frame_at and panel_times (see study_panels.hpp).
+#include "app/study_panels.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "render/run_recorder.hpp"
+
+namespace pf::app {
+
+std::optional<PanelFrame> case_frame_at(const CaseResult& result, double t_s, std::string label) {
+  const std::vector<double>& t = result.times_s;
+  if (t.empty()) return std::nullopt;
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (std::abs(t[k] - t_s) < std::abs(t[best] - t_s)) best = k;
+  const std::filesystem::path png = std::filesystem::path(result.folder) / "frames" /
+                                    render::RunRecorder::frame_file_name(static_cast<long>(best));
+  if (!std::filesystem::exists(png)) return std::nullopt;
+  return PanelFrame{std::move(label), png.string()};
+}
+
+std::vector<double> panel_times(double end_s, int n) {
+  std::vector<double> times;
+  for (int k = 1; k <= n; ++k) times.push_back(end_s * k / n);
+  return times;
+}
+
+}  // namespace pf::app

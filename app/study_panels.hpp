@@ -1,0 +1,26 @@
+// Study figure panels (issue 15, the study's Figure 9/10 style): frames of finished study cases
+// picked by simulated time and stacked in one picture, each under a label — one case at chosen
+// times, or several cases at one time.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/study_cases.hpp"
+
+namespace pf::app {
+
+struct PanelFrame {
+  std::string label;
+  std::string png;  // the case's frames/frame_NNNNNN.png
+};
+
+// The case's frame nearest to t_s (its frames are its output samples, frame k at times_s[k]);
+// nullopt when the case has no samples or that frame is not on disk.
+std::optional<PanelFrame> case_frame_at(const CaseResult& result, double t_s, std::string label);
+
+// n times evenly spread over (0, end_s]: end_s / n, 2 end_s / n, ..., end_s.
+std::vector<double> panel_times(double end_s, int n);
+
+}  // namespace pf::app
