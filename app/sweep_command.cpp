@@ -92,6 +92,10 @@ void write_stacked_picture(const std::vector<SweepCase>& cases, const std::strin
 // The cases' frames stacked in case order, each labelled by its varied values.
 int write_case_film(const std::vector<SweepAxis>& axes, const std::vector<SweepCase>& cases,
                     const std::string& out_dir, bool quiet) {
+  if (!drawing_available()) {  // the sweep's results stand; only the pictures are off
+    fmt::print(stderr, "no film: this build has no renderer\n");
+    return 0;
+  }
   std::vector<std::string> dirs, labels;
   for (const SweepCase& c : cases) {
     dirs.push_back((fs::path(out_dir) / c.folder).string());
