@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "golden.hpp"
+#include "render/comparison_layout.hpp"
 #include "render/frame_labels.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/image_compare.hpp"
@@ -163,6 +164,38 @@ TEST(TeachingPerturbed, MissingTimeLabelFails) {
   RenderOptions o = labels_only();
   o.time_label = false;
   expect_detected(film_end(o), reference("labels_900x180", labels_only()));
+}
+
+// A comparison-film frame (pipeflow film): two runs stacked, each under its label strip.
+Image comparison_frame(const std::vector<std::string>& labels) {
+  RenderOptions o;
+  o.width = 450;
+  o.height = 90;
+  FrameRenderer renderer(o);
+  std::vector<Image> panels;
+  for (double v : {1.0, 3.0}) {
+    TestPatternOptions p;
+    p.flow_velocity_m_s = v;
+    panels.push_back(renderer.render(TestPattern(p).frame));
+  }
+  ComparisonLayout layout(labels);
+  const Image img = layout.compose(panels);
+  EXPECT_EQ(layout.panel_top(0), 30);
+  EXPECT_EQ(layout.panel_top(1), 30 + 90 + 6 + 30);
+  return img;
+}
+
+TEST(TeachingSnapshot, ComparisonFrameMatchesGolden) {
+  const Image img = comparison_frame({"V = 1 m/s", "V = 3 m/s"});
+  EXPECT_EQ(img.height, 2 * (30 + 90) + 6);
+  expect_matches_golden(img, "comparison_450x246");
+}
+
+TEST(TeachingPerturbed, MissingComparisonLabelFails) {
+  const auto path = golden_path("comparison_450x246");
+  const Image good = std::filesystem::exists(path) ? read_png(path.string())
+                                                   : comparison_frame({"V = 1 m/s", "V = 3 m/s"});
+  expect_detected(comparison_frame({"V = 1 m/s", ""}), good);
 }
 
 TEST(PlotHistory, RecordsEachFrameAndStartsOverWhenTimeGoesBack) {
