@@ -25,6 +25,7 @@ class FrameAdapter {
   // The fluid of an nx x ny plane in SI units, with the frame's title fields.
   void fill_fluid(const lbm::MacroscopicFields& m, const UnitConverter& u, int nx, int ny,
                   double time_s, double flow_velocity_m_s);
+  void fill_initial_profile(const sim::Simulation& simulation);
 
   std::string scene_name_;
   std::vector<double> ux_m_s_, uy_m_s_, density_kg_m3_;

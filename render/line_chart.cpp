@@ -26,7 +26,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/offscreen_window.hpp"
 #include "render/osmesa_context.hpp"
+#include "render/text_style.hpp"
 
 // Factories (platform.md step 3). FrameRenderer registers the first two as well, but its object
 // file is only linked into programs that use it; charts alone need their own. Without
@@ -139,15 +141,6 @@ std::pair<int, int> quiet_corner(const ChartSpec& spec, const Bounds& b) {
           best < 2 ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM};
 }
 
-void plain_text(vtkTextProperty* tp, int size_px, bool bold) {
-  tp->SetColor(0, 0, 0);
-  tp->SetFontFamilyToArial();
-  tp->SetFontSize(size_px);
-  tp->SetBold(bold);
-  tp->ItalicOff();
-  tp->ShadowOff();
-}
-
 }  // namespace
 
 std::array<unsigned char, 3> chart_palette_colour(std::size_t index) {
@@ -171,13 +164,7 @@ Image render_line_chart(const ChartSpec& spec) {
   OsmesaContext context(w, h);
 
   vtkNew<vtkGenericOpenGLRenderWindow> window;
-  window->SetSize(w, h);
-  window->SetOwnContext(false);
-  window->SetReadyForRendering(true);
-  window->SetIsCurrent(true);
-  window->SetSupportsOpenGL(1);
-  window->SetIsDirect(1);
-  window->SetMultiSamples(0);
+  configure_offscreen_window(window, w, h);
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1, 1, 1);
   window->AddRenderer(renderer);
@@ -258,16 +245,7 @@ Image render_line_chart(const ChartSpec& spec) {
   }
 
   window->Render();
-
-  vtkNew<vtkUnsignedCharArray> data;
-  window->GetPixelData(0, 0, w - 1, h - 1, /*front=*/0, data, /*right=*/0);
-  Image img(w, h);
-  const unsigned char* src = data->GetPointer(0);
-  for (int y = 0; y < h; ++y) {  // OpenGL rows run bottom-up
-    std::copy_n(src + std::size_t(h - 1 - y) * w * 3, std::size_t(w) * 3,
-                img.rgb.data() + std::size_t(y) * w * 3);
-  }
-  return img;
+  return read_back(window, w, h);
 }
 
 void write_line_chart_png(const ChartSpec& spec, const std::string& path) {

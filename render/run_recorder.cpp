@@ -36,9 +36,7 @@ RunRecorder::~RunRecorder() {
 }
 
 std::filesystem::path RunRecorder::frame_path(long index) const {
-  char name[64];
-  std::snprintf(name, sizeof name, "frame_%06ld.png", index);
-  return output_dir_ / "frames" / name;
+  return output_dir_ / "frames" / frame_file_name(index);
 }
 
 void RunRecorder::record(const FrameData& frame) {
