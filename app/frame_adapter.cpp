@@ -70,7 +70,8 @@ const render::FrameData& FrameAdapter::frame(sim::Simulation& simulation) {
   fill_fluid(simulation.macroscopic(), simulation.units(), simulation.nx(), simulation.ny(),
              simulation.time_s(), simulation.config().initial_flow.velocity_m_s);
   frame_.solid_fraction = simulation.coupling().solid_fraction();
-  frame_.bulk_velocity_m_s = u.velocity_to_si(lbm::flow_diagnostics(m).bulk_velocity);
+  frame_.bulk_velocity_m_s =
+      simulation.units().velocity_to_si(lbm::flow_diagnostics(simulation.macroscopic()).bulk_velocity);
   if (frame_.reference_profile_m_s.size() != static_cast<std::size_t>(frame_.ny))
     fill_initial_profile(simulation);
   frame_.particles.clear();
