@@ -45,7 +45,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 run_asan() {
-  stamp "configuring build-asan/ (preset asan: -fsanitize=address,undefined -O1 -g)"
+  stamp "configuring build-asan/ (preset asan: -fsanitize=address,undefined -O1 -g1)"
   cmake --preset asan >/dev/null
   # Only the quick test executables (and what they depend on: pipeflow, the SIGINT helper);
   # the *_slow suites are not built, and ctest -L quick does not ask for them.

@@ -1,7 +1,9 @@
 // Bad parameters and bad initial disks are reported, each with a message that names the fix.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -93,55 +95,69 @@ TEST(Validation, NonPhysicalDisksAndDuplicateIdsAreReported) {
   EXPECT_TRUE(any_contains(problems, "ids must be unique"));
 }
 
-// 0.4 s measured in Release on the 2-vCPU VM; sanitizers slow the loop several times over.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr double kMillionDiskBound_s = 20.0;
-#else
-constexpr double kMillionDiskBound_s = 3.0;
-#endif
+// The empirical growth exponent of validate_dem_setup's cost between n and 4n disks: log of the
+// time ratio over log 4, each time the best of three runs. A ratio, not a wall-clock bound, so that
+// it holds under the sanitizers and on any CPU: O(N) gives about 1, the quadratic pair search 2.
+template <typename MakeDisks>
+double growth_exponent(int n, MakeDisks make_disks, const DemParameters& parameters) {
+  const auto best_seconds = [&](int count) {
+    const std::vector<Disk> disks = make_disks(count);
+    double best = 1e300;
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      const auto start = std::chrono::steady_clock::now();
+      const std::vector<std::string> problems = validate_dem_setup(parameters, disks);
+      best = std::min(
+          best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    return best;
+  };
+  const double small_s = best_seconds(n);
+  const double large_s = best_seconds(4 * n);
+  std::cout << n << " disks validated in " << small_s << " s, " << 4 * n << " in " << large_s
+            << " s\n";
+  return std::log(large_s / small_s) / std::log(4.0);
+}
 
-// A million touching-free disks on a square grid: the overlap search must stay O(N) with the
-// cell list (issue 12), here in well under a few seconds.
-TEST(Validation, AMillionDisksAreValidatedInLinearTime) {
+// Disks on a square grid, none touching: the overlap search must stay O(N) with the cell list
+// (issue 12). Bound 1.5: halfway between linear and quadratic, wide enough for timer noise.
+TEST(Validation, ManyDisksAreValidatedInLinearTime) {
   DemParameters parameters;
   parameters.domain.length_m = 1.0;
   parameters.domain.height_m = 1.0;
-  constexpr int kSide = 1000;
-  constexpr double kPitch_m = 1.0 / kSide;
-  std::vector<Disk> disks;
-  disks.reserve(kSide * kSide);
-  for (int j = 0; j < kSide; ++j) {
-    for (int i = 0; i < kSide; ++i) {
-      Disk disk = make_disk(j * kSide + i + 1, 0.4 * kPitch_m, 2650.0);
-      disk.position_m = {(i + 0.5) * kPitch_m, (j + 0.5) * kPitch_m};
-      disks.push_back(disk);
+  const auto grid_of = [](int count) {
+    const int side = static_cast<int>(std::lround(std::sqrt(count)));
+    const double pitch_m = 1.0 / side;
+    std::vector<Disk> disks;
+    disks.reserve(static_cast<std::size_t>(side) * side);
+    for (int j = 0; j < side; ++j) {
+      for (int i = 0; i < side; ++i) {
+        Disk disk = make_disk(j * side + i + 1, 0.4 * pitch_m, 2650.0);
+        disk.position_m = {(i + 0.5) * pitch_m, (j + 0.5) * pitch_m};
+        disks.push_back(disk);
+      }
     }
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<std::string> problems = validate_dem_setup(parameters, disks);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_TRUE(problems.empty()) << problems.front();
-  EXPECT_LT(seconds, kMillionDiskBound_s);
-  std::cout << "validated " << disks.size() << " disks in " << seconds << " s\n";
+    return disks;
+  };
+  EXPECT_TRUE(validate_dem_setup(parameters, grid_of(250000)).empty());
+  EXPECT_LT(growth_exponent(62500, grid_of, parameters), 1.5);
 }
 
 // Disks beyond the end of the pipe are counted after the first few, and are kept out of the
 // overlap search (clamped into the last cells they would make it quadratic).
-TEST(Validation, ManyMisplacedDisksGiveAScreenfulQuickly) {
-  std::vector<Disk> disks;
-  for (int k = 0; k < 100000; ++k) {
-    Disk disk = make_disk(k + 1, 0.01, 2650.0);
-    disk.position_m = {0.7 + 0.03 * k, 0.01};
-    disks.push_back(disk);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<std::string> problems = validate_dem_setup(DemParameters{}, disks);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+TEST(Validation, ManyMisplacedDisksGiveAScreenfulInLinearTime) {
+  const auto misplaced = [](int count) {
+    std::vector<Disk> disks;
+    for (int k = 0; k < count; ++k) {
+      Disk disk = make_disk(k + 1, 0.01, 2650.0);
+      disk.position_m = {0.7 + 0.03 * k, 0.01};
+      disks.push_back(disk);
+    }
+    return disks;
+  };
+  const std::vector<std::string> problems = validate_dem_setup(DemParameters{}, misplaced(100000));
   ASSERT_EQ(problems.size(), kMaxReportedDisks + 1);
   EXPECT_TRUE(any_contains(problems, "and 99990 more problems"));
-  EXPECT_LT(seconds, 1.0);
+  EXPECT_LT(growth_exponent(25000, misplaced, DemParameters{}), 1.5);
 }
 
 }  // namespace
