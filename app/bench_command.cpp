@@ -143,10 +143,13 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
 // (the kernel updates only those) and over all cells (the copy's).
 nlohmann::json bench_pipe3d(const BenchRequest& request, const std::vector<int>& threads) {
   nlohmann::json rows = nlohmann::json::array();
-  if (!request.json && !request.pipe_diameters.empty())
+  std::vector<int> diameters;  // 0 (or less) skips the pipe
+  for (int d : request.pipe_diameters)
+    if (d > 0) diameters.push_back(d);
+  if (!request.json && !diameters.empty())
     fmt::print("{:>15} {:>7} {:>16} {:>9} {:>12} {:>10}\n", "D3Q19 pipe", "threads", "kernel",
                "MLUPS", "limit MLUPS", "% of limit");
-  for (int diameter : request.pipe_diameters) {
+  for (int diameter : diameters) {
     const int n = diameter + 2;
     for (int t : threads) {
       omp_set_num_threads(t);
@@ -177,7 +180,7 @@ nlohmann::json bench_pipe3d(const BenchRequest& request, const std::vector<int>&
       }
     }
   }
-  if (!request.json && !request.pipe_diameters.empty())
+  if (!request.json && !diameters.empty())
     fmt::print("D3Q19 limit: a pure copy of the 19 population arrays (304 bytes per cell update, "
                "float64, two lattices); kernel MLUPS count the fluid cells inside the circle.\n\n");
   return rows;

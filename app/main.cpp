@@ -85,7 +85,7 @@ int run_cli(int argc, char** argv) {
   bench_cmd->add_option("--seconds", bench.min_seconds, "Minimum timing per measurement")->capture_default_str();
   bench_cmd->add_option("--pipe", bench.pipe_diameters,
                         "D3Q19 round pipe: cells across, on a (D+2)^3 lattice (repeatable; default 62, "
-                        "the 64^3 class; 254 is the 256^3 class, 5.6 GB)")
+                        "the 64^3 class; 254 is the 256^3 class, 5.6 GB; 0 to skip)")
       ->capture_default_str();
   bench_cmd->add_flag("--json", bench.json, "Print JSON instead of a table");
   bench_cmd->add_option("--repeats", bench.repeats,

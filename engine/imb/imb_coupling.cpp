@@ -167,36 +167,35 @@ void ImbCoupling::map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid
   captured_generation_ = generation_;
 }
 
-// All bodies' covers in (cell, body) order: a counting sort by row, then an
-// insertion sort within each row (each body's covers there are already in x
-// order but for the few that wrap across the seam).
+namespace {
+
+// A stable counting sort of `in` into `out` by key(cover) in [0, buckets).
+template <class Cover, class Key>
+void stable_bucket_sort(const std::vector<Cover>& in, std::vector<Cover>& out, int buckets, Key key,
+                        std::vector<std::size_t>& offsets) {
+  offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);
+  for (const Cover& c : in) ++offsets[key(c) + 1];
+  for (int b = 0; b < buckets; ++b) offsets[b + 1] += offsets[b];
+  out.resize(in.size());
+  for (const Cover& c : in) out[offsets[key(c)]++] = c;
+}
+
+}  // namespace
+
+// All covers in (cell, body) order: the static solid's first (its body index is -1), then each
+// body's in index order, sorted stably by column and then by row. The two passes are linear in
+// the covers; an insertion sort within each row went quadratic for a bed with tens of bodies per
+// row, and was 15% of a 300-bead run's time.
 void ImbCoupling::merge_covers() {
   for (std::uint32_t c : cells_) solid_fraction_[c] = 0.0;
-  row_offsets_.assign(static_cast<std::size_t>(ny_) + 1, 0);
-  std::size_t total = 0;
-  for (const BodyGeometry& g : geometry_) {
-    total += g.covers.size();
-    for (const Cover& c : g.covers) ++row_offsets_[c.cell / nx_ + 1];
-  }
-  total += static_covers_.size();
-  for (const Cover& c : static_covers_) ++row_offsets_[c.cell / nx_ + 1];
-  for (int y = 0; y < ny_; ++y) row_offsets_[y + 1] += row_offsets_[y];
-  covers_.resize(total);
-  std::vector<std::size_t> cursor(row_offsets_.begin(), row_offsets_.end() - 1);
+  unsorted_covers_.assign(static_covers_.begin(), static_covers_.end());
   for (const BodyGeometry& g : geometry_)
-    for (const Cover& c : g.covers) covers_[cursor[c.cell / nx_]++] = c;
-  for (const Cover& c : static_covers_) covers_[cursor[c.cell / nx_]++] = c;
-  const auto before = [](const Cover& a, const Cover& b) {
-    return a.cell != b.cell ? a.cell < b.cell : a.body < b.body;
-  };
-  for (int y = 0; y < ny_; ++y) {
-    for (std::size_t k = row_offsets_[y] + 1; k < row_offsets_[y + 1]; ++k) {
-      const Cover moving = covers_[k];
-      std::size_t m = k;
-      for (; m > row_offsets_[y] && before(moving, covers_[m - 1]); --m) covers_[m] = covers_[m - 1];
-      covers_[m] = moving;
-    }
-  }
+    unsorted_covers_.insert(unsorted_covers_.end(), g.covers.begin(), g.covers.end());
+  const std::uint32_t nx = static_cast<std::uint32_t>(nx_);
+  stable_bucket_sort(unsorted_covers_, sorted_by_column_, nx_,
+                     [nx](const Cover& c) { return c.cell % nx; }, bucket_offsets_);
+  stable_bucket_sort(sorted_by_column_, covers_, ny_, [nx](const Cover& c) { return c.cell / nx; },
+                     bucket_offsets_);
   for (BodyGeometry& g : geometry_) g.merged_at.resize(g.covers.size());
   cell_starts_.clear();
   cells_.clear();

@@ -129,7 +129,9 @@ class ImbCoupling {
   std::vector<double> solid_fraction_;     // dense, clipped at 1
   std::vector<Cover> static_covers_;       // set_static_solid(), merged by map()
   bool static_changed_ = false;            // set_static_solid() since the last merge
-  std::vector<std::size_t> row_offsets_;   // scratch of merge_covers()
+  // Scratch of merge_covers().
+  std::vector<Cover> unsorted_covers_, sorted_by_column_;
+  std::vector<std::size_t> bucket_offsets_;
   std::vector<std::vector<Cover>> traced_;  // scratch of map(): each body's fresh covers
   std::vector<char> cells_changed_;        // scratch of map(): per body
   const lbm::FluidSolver* captured_by_ = nullptr;  // the fluid told about cells_
