@@ -90,6 +90,7 @@ const render::FrameData& FrameAdapter::frame(sim::Simulation& simulation) {
       g.vy_m_s = d.velocity_m_s.y();
       g.lift_m = diag::SaltationTracker::lift_m(d);
       g.first_saltation_time_s = k < salt.size() ? salt[k].first_saltation_time_s : -1;
+      g.saltating_now = simulation.saltation().saltating_now(d);
       frame_.particles.push_back(g);
     }
   }

@@ -259,6 +259,12 @@ void read_output(MapReader r, OutputSettings& o) {
   v.velocity_vectors = r.boolean("velocity_vectors", v.velocity_vectors);
   v.trail_seconds = r.number("trail_s", v.trail_seconds, non_negative("s"));
   v.title = r.boolean("title", v.title);
+  v.particle_colouring = static_cast<render::ParticleColouring>(
+      r.choice("particle_colour", render::particle_colouring_names(),
+               static_cast<int>(v.particle_colouring)));
+  const auto current_particle_map = std::find(maps.begin(), maps.end(), v.particle_colour_map);
+  v.particle_colour_map = maps[r.choice("particle_colour_map", maps,
+                                        static_cast<int>(current_particle_map - maps.begin()))];
   read_teaching_overlays(r, v);
   o.video_options.fps = static_cast<int>(r.integer("fps", o.video_options.fps, 1, 240));
   o.video_options.bit_rate = r.number("bit_rate", o.video_options.bit_rate, positive("bits/s"));

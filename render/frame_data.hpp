@@ -18,6 +18,7 @@ struct ParticleGlyph {
   double vx_m_s = 0, vy_m_s = 0;  // written to .vtp; vx is the live velocity plot's curve
   double lift_m = 0;                // lowest point above the bottom wall (the live lift plot)
   double first_saltation_time_s = -1;  // -1: not saltated (yet); the saltation marker's time
+  bool saltating_now = false;  // its lowest point above the saltation height at this instant
 };
 
 // The fluid on an nx x ny lattice: cell (i,j) centre at ((i+0.5)dx, (j+0.5)dx), walls at y = 0 and

@@ -35,6 +35,7 @@
 #include <string>
 
 #include "render/colour_map.hpp"
+#include "render/particle_colouring.hpp"
 #include "render/frame_labels.hpp"
 #include "render/live_plots.hpp"
 #include "render/offscreen_window.hpp"
@@ -60,6 +61,17 @@ constexpr int kDiskSides = 48;
 void flat(vtkActor* actor, const Rgb& colour) {
   actor->GetProperty()->SetLighting(false);
   actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+}
+
+// A colour bar's title and labels in plain black Arial.
+void plain_black_text(vtkScalarBarActor* bar) {
+  for (vtkTextProperty* tp : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
+    tp->SetColor(0, 0, 0);
+    tp->SetFontFamilyToArial();
+    tp->BoldOff();
+    tp->ItalicOff();
+    tp->ShadowOff();
+  }
 }
 
 }  // namespace
@@ -109,6 +121,10 @@ struct FrameRenderer::Impl {
 
   vtkNew<vtkScalarBarActor> colour_bar;
   vtkNew<vtkTextActor> title;
+  ParticleColours particle_colours;
+  // The key of a continuous particle colouring (size, velocity), left of the velocity bar.
+  vtkNew<vtkLookupTable> particle_lut;
+  vtkNew<vtkScalarBarActor> particle_bar;
 
   int grid_nx = -1, grid_ny = -1;
   double grid_dx = -1;
@@ -117,7 +133,8 @@ struct FrameRenderer::Impl {
 
   explicit Impl(RenderOptions opts)
       : options(std::move(opts)), context(options.width, options.frame_height()),
-        trails(options.trail_seconds) {
+        trails(options.trail_seconds),
+        particle_colours(options.particle_colouring, options.particle_colour_map) {
     if (options.width < 16 || options.height < 16) {
       throw std::invalid_argument("RenderOptions: width and height must be at least 16 pixels");
     }
@@ -237,15 +254,10 @@ struct FrameRenderer::Impl {
     colour_bar->UnconstrainedFontSizeOn();
     colour_bar->SetMaximumNumberOfColors(options.contour_levels);
     colour_bar->SetDrawTickLabels(true);
-    for (vtkTextProperty* tp : {colour_bar->GetTitleTextProperty(), colour_bar->GetLabelTextProperty()}) {
-      tp->SetColor(0, 0, 0);
-      tp->SetFontFamilyToArial();
-      tp->BoldOff();
-      tp->ItalicOff();
-      tp->ShadowOff();
-    }
+    plain_black_text(colour_bar);
     colour_bar->SetVisibility(options.colour_bar);
     frame_renderer->AddActor2D(colour_bar);
+    configure_particle_bar();
 
     title->GetTextProperty()->SetColor(0, 0, 0);
     title->GetTextProperty()->SetFontFamilyToArial();
@@ -264,6 +276,34 @@ struct FrameRenderer::Impl {
     layout();
   }
 
+  bool has_particle_bar() const {
+    return options.colour_bar && particle_colours.key().has_value();
+  }
+
+  void configure_particle_bar() {
+    constexpr int kColours = 64;
+    particle_lut->SetNumberOfTableValues(kColours);
+    for (int k = 0; k < kColours; ++k) {
+      const Rgb c = sample_colour_map(options.particle_colour_map, (k + 0.5) / kColours);
+      particle_lut->SetTableValue(k, c[0], c[1], c[2], 1.0);
+    }
+    particle_bar->SetLookupTable(particle_lut);
+    particle_bar->SetNumberOfLabels(5);
+    particle_bar->UnconstrainedFontSizeOn();
+    particle_bar->SetDrawTickLabels(true);
+    plain_black_text(particle_bar);
+    particle_bar->SetVisibility(has_particle_bar());
+    frame_renderer->AddActor2D(particle_bar);
+  }
+
+  void update_particle_bar() {
+    if (!has_particle_bar()) return;
+    const ParticleColourKey key = *particle_colours.key();
+    particle_lut->SetTableRange(key.lo, key.hi > key.lo ? key.hi : key.lo + 1e-9);
+    particle_bar->SetTitle(key.title.c_str());
+    particle_bar->SetLabelFormat(key.hi - key.lo >= 10 ? "%.0f" : "%.1f");
+  }
+
   ~Impl() { context.make_current(); }  // VTK releases its GL objects in the member destructors
 
   // Screen layout: title strip on top, colour bar on the right, pipe (aspect kept) in the rest
@@ -274,6 +314,7 @@ struct FrameRenderer::Impl {
     const double total = options.frame_height();
     const int title_px = options.title ? std::clamp(h / 10, 14, 40) : 0;
     const int bar_px = options.colour_bar ? std::clamp(w / 14, 60, 140) : 0;
+    const int particle_bar_px = has_particle_bar() ? bar_px : 0;
     title->GetTextProperty()->SetFontSize(std::max(10, int(title_px * 0.7)));
     title->SetDisplayPosition(8, strip_px + h - title_px + std::max(1, title_px / 7));
     const int label_px = std::clamp(h / 22, 9, 18);
@@ -282,7 +323,12 @@ struct FrameRenderer::Impl {
     colour_bar->SetPosition(double(w - bar_px + 4) / w, (strip_px + 0.04 * h) / total);
     colour_bar->SetPosition2(double(bar_px - 8) / w, (h - title_px - 0.06 * h) / total);
     colour_bar->SetBarRatio(0.3);
-    avail_w = w - bar_px - 4;
+    particle_bar->GetLabelTextProperty()->SetFontSize(label_px);
+    particle_bar->GetTitleTextProperty()->SetFontSize(label_px + 2);
+    particle_bar->SetPosition(double(w - bar_px - particle_bar_px + 4) / w, (strip_px + 0.04 * h) / total);
+    particle_bar->SetPosition2(double(particle_bar_px - 8) / w, (h - title_px - 0.06 * h) / total);
+    particle_bar->SetBarRatio(0.3);
+    avail_w = w - bar_px - particle_bar_px - 4;
     avail_h = h - title_px;
   }
   int avail_w = 0, avail_h = 0, strip_px = 0;
@@ -429,8 +475,10 @@ struct FrameRenderer::Impl {
       outline->InsertNextValue(float(r + ring_m));
       colour->InsertNextTuple3(std::lround(255 * c[0]), std::lround(255 * c[1]), std::lround(255 * c[2]));
     };
+    particle_colours.prepare(f, range(f).second);
+    update_particle_bar();
     for (const ParticleGlyph& p : f.particles) {
-      const Rgb c = saltation_colour(p.saltation_order);
+      const Rgb c = particle_colours.colour(p);
       add(p.x_m, p.y_m, p.radius_m, c);
       // Periodic images of disks that cross the seam at x = 0 or x = L.
       if (p.x_m - p.radius_m - ring_m < 0) add(p.x_m + L, p.y_m, p.radius_m, c);

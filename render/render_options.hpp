@@ -2,8 +2,21 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace pf::render {
+
+// What a particle's colour says: the saltation order (the study's figures; past a dozen beads its
+// colours cycle), the saltation state now (for beds of hundreds), the diameter, or the velocity
+// along the pipe. particle_colouring.hpp holds the colours.
+enum class ParticleColouring { kSaltationOrder, kSaltationState, kSize, kVelocity };
+
+// The scene's names (output.particle_colour), in the order of the enum.
+inline const std::vector<std::string>& particle_colouring_names() {
+  static const std::vector<std::string> names = {"saltation_order", "saltation_state", "size",
+                                                 "velocity"};
+  return names;
+}
 
 struct RenderOptions {
   // Frame size in pixels. The default fits the study's 0.5 m x 0.1 m pipe section; the pipe keeps
@@ -36,6 +49,10 @@ struct RenderOptions {
   bool title = true;
   bool colour_bar = true;
   bool particle_outline = true;  // thin white ring so that a red disk shows on the red core
+  // Particle colours; size and velocity use particle_colour_map and get a key, a second colour
+  // bar beside the velocity bar.
+  ParticleColouring particle_colouring = ParticleColouring::kSaltationOrder;
+  std::string particle_colour_map = "viridis";
 
   // Teaching overlays (issue 15), all off by default; scenes/SCHEMA.md `output` documents them.
   // Live plots in a strip of plot_height pixels added under the picture (the frame is then

@@ -56,3 +56,9 @@ output:
   interval_s: 0.02
   png_frames: true
   video: true
+  # Hundreds of beads: black in the bed, magenta while saltating, white once landed
+  # (the saltation-order colours cycle past the ninth bead).
+  particle_colour: saltation_state
+  # The bed fills about 40% of the pipe, so the flow above it runs well above the
+  # bulk 1.5 m/s: the default top of 1.25 V would saturate it.
+  velocity_max_m_s: 3.0

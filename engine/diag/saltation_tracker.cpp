@@ -19,12 +19,16 @@ void SaltationTracker::update(std::span<const dem::Disk> disks, double time_s) {
     SaltationRecord& r = records_[k];
     const double lift = lift_m(d);
     r.max_lift_m = std::max(r.max_lift_m, lift);
-    if (!r.saltated && lift - base_height_m_ > threshold_diameters_ * 2.0 * d.radius_m) {
+    if (!r.saltated && saltating_now(d)) {
       r.saltated = true;
       r.order = ++count_;
       r.first_saltation_time_s = time_s;
     }
   }
+}
+
+bool SaltationTracker::saltating_now(const dem::Disk& d) const {
+  return lift_m(d) - base_height_m_ > threshold_diameters_ * 2.0 * d.radius_m;
 }
 
 void SaltationTracker::restore(std::vector<SaltationRecord> records) {

@@ -31,6 +31,9 @@ class SaltationTracker {
   void update(std::span<const dem::Disk> disks, double time_s);
 
   static double lift_m(const dem::Disk& d) { return d.position_m.y() - d.radius_m; }
+  // Whether d's lowest point is above the saltation height at this instant (the criterion of
+  // update(), without its memory).
+  bool saltating_now(const dem::Disk& d) const;
   double threshold_diameters() const { return threshold_diameters_; }
   const std::vector<SaltationRecord>& records() const { return records_; }
   int saltation_count() const { return count_; }
