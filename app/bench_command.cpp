@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "app/bed_bench.hpp"
 #include "app/drawing.hpp"
 #include "app/scene_error.hpp"
 #include "app/scene_loader.hpp"
@@ -137,6 +138,36 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
          (total(*teaching_cost) - total(*frame_cost)) * frames_per_sim_s / run_s}});
   }
   return result;
+}
+
+// Dense beds of request.bed_beads beads (bed_bench.hpp), one row each.
+nlohmann::json bench_beds(const BenchRequest& request) {
+  nlohmann::json rows = nlohmann::json::array();
+  if (request.bed_beads.empty()) return rows;
+  if (!request.json)
+    fmt::print("{:>6} {:>10} {:>12} {:>9} {:>14} {:>14} {:>8} {:>10} {:>14}\n", "beads", "lattice",
+               "placement s", "substeps", "coupled ms", "fluid-only ms", "ratio", "DEM share",
+               "us/bead/step");
+  for (const int beads : request.bed_beads) {
+    const nlohmann::json r = bench_bed(request.bed_scene, beads, request.bed_steps);
+    rows.push_back(r);
+    if (!request.json)
+      fmt::print("{:>6} {:>10} {:>12.1f} {:>9} {:>14.2f} {:>14.2f} {:>7.1f}x {:>9.0f}% {:>14.2f}\n",
+                 beads, fmt::format("{}x{}", r["nx"].get<int>(), r["ny"].get<int>()),
+                 r["placement_cpu_s"].get<double>(), r["dem_substeps_per_step"].get<int>(),
+                 r["coupled_cpu_ms_per_step"].get<double>(),
+                 r["fluid_only_cpu_ms_per_step"].get<double>(),
+                 r["cost_over_fluid_only"].get<double>(),
+                 100 * r["phase_share"]["dem"].get<double>(),
+                 r["particle_cpu_us_per_bead_step"].get<double>());
+    std::fflush(stdout);
+  }
+  if (!request.json)
+    fmt::print("dense beds: {} scaled in bead count with the pipe's length (bed height fixed), one "
+               "thread, CPU time; placement = deposition and DEM settling; ratio = coupled step "
+               "over the same lattice without beads.\n\n",
+               request.bed_scene);
+  return rows;
 }
 
 // The D3Q19 pipe kernel against the copy of its 19 arrays, MLUPS over fluid cells
@@ -284,6 +315,13 @@ int bench_command(const BenchRequest& request) {
     fmt::print("DEM: settled beds of 6 mm disks (the study's row up to 5, four hexagonal layers "
                "beyond), one thread.\n\n");
   nlohmann::json pipe_rows = bench_pipe3d(request, threads);
+  nlohmann::json bed_rows = nlohmann::json::array();
+  try {
+    bed_rows = bench_beds(request);
+  } catch (const SceneError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  }
   std::vector<nlohmann::json> coupled;
   if (!request.coupled_scene.empty()) {
     try {
@@ -327,6 +365,7 @@ int bench_command(const BenchRequest& request) {
   if (request.json) {
     for (const auto& c : coupled) rows.push_back(c);
     for (const auto& c : pipe_rows) rows.push_back(c);
+    for (const auto& c : bed_rows) rows.push_back(c);
     fmt::print("{}\n", rows.dump(2));
   }
   return 0;

@@ -21,6 +21,10 @@ struct BenchRequest {
   long coupled_steps = 2000;
   // Settled beds whose DEM substep is timed (serial); empty: skip.
   std::vector<int> dem_disks = {5, 50, 500, 5000};
+  // Dense beds of these bead counts, scaled from bed_scene (bed_bench.hpp); empty: skip.
+  std::vector<int> bed_beads;
+  std::string bed_scene = "scenes/dense-bed.yaml";
+  long bed_steps = 50;
 };
 
 int bench_command(const BenchRequest& request);

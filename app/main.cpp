@@ -99,6 +99,13 @@ int run_cli(int argc, char** argv) {
   bench_cmd->add_option("--dem-disks", bench.dem_disks,
                         "Disks in the settled beds whose DEM substep is timed (repeatable; 0 to skip)")
       ->capture_default_str();
+  bench_cmd->add_option("--bed-beads", bench.bed_beads,
+                        "Dense beds of these bead counts, scaled from --bed-scene with the pipe's "
+                        "length: cost per step against the same lattice without beads (repeatable; "
+                        "e.g. 50 300 3000)");
+  bench_cmd->add_option("--bed-scene", bench.bed_scene, "Scene with a bed layout for --bed-beads")
+      ->capture_default_str();
+  bench_cmd->add_option("--bed-steps", bench.bed_steps, "Steps timed per bed")->capture_default_str();
 
   std::string compare_a, compare_b, compare_diff;
   double compare_tolerance = 1e-3;

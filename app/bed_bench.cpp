@@ -1,0 +1,75 @@
+// Dense-bed cost per step (see bed_bench.hpp).
+#include "app/bed_bench.hpp"
+
+#include <omp.h>
+
+#include <ctime>
+#include <stdexcept>
+
+#include "app/scene_loader.hpp"
+#include "engine/sim/simulation.hpp"
+
+namespace pf::app {
+
+namespace {
+
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+double cpu_seconds_per_step(sim::Simulation& simulation, long steps) {
+  simulation.step();  // the first step maps every bead from scratch
+  const double start = cpu_seconds();
+  for (long s = 0; s < steps; ++s) simulation.step();
+  return (cpu_seconds() - start) / static_cast<double>(steps);
+}
+
+}  // namespace
+
+nlohmann::json bench_bed(const std::string& scene_path, int beads, long steps) {
+  const Scene scene = load_scene(scene_path);
+  sim::SimulationConfig config = scene.simulation;
+  const int scene_beads = config.particles.count;
+  if (config.particles.layout != sim::ParticleLayout::kBed || scene_beads <= 0)
+    throw std::invalid_argument(scene_path + ": --bed-beads needs a scene with particles.layout: "
+                                "bed and a particles.count");
+  if (beads <= 0) throw std::invalid_argument("--bed-beads: a bed needs at least one bead");
+  omp_set_num_threads(1);
+  config.pipe.length_m *= static_cast<double>(beads) / scene_beads;
+  config.particles.count = beads;
+
+  const double placement_start = cpu_seconds();
+  sim::Simulation coupled(config);
+  const double placement_s = cpu_seconds() - placement_start;
+  const double coupled_s = cpu_seconds_per_step(coupled, steps);
+  nlohmann::json shares;
+  double timed = 0;
+  for (int p = 0; p < static_cast<int>(sim::Phase::kCount); ++p)
+    timed += coupled.timers().seconds(static_cast<sim::Phase>(p));
+  for (int p = 0; p < static_cast<int>(sim::Phase::kCount); ++p)
+    shares[std::string(sim::kPhaseNames[p])] =
+        coupled.timers().seconds(static_cast<sim::Phase>(p)) / timed;
+
+  sim::SimulationConfig water = config;
+  water.particles.count = 0;
+  water.particles.bed.bed_height_m.reset();
+  water.particles.bed.solid_fraction.reset();
+  sim::Simulation fluid_only(water);
+  const double fluid_s = cpu_seconds_per_step(fluid_only, steps);
+
+  return {{"kernel", "dense_bed"},
+          {"scene", scene.name},
+          {"beads", beads},
+          {"nx", coupled.nx()},
+          {"ny", coupled.ny()},
+          {"pipe_length_m", config.pipe.length_m},
+          {"threads", 1},
+          {"placement_cpu_s", placement_s},
+          {"settled_at_rest", coupled.bed_settling() && coupled.bed_settling()->at_rest},
+          {"dem_substeps_per_step", coupled.dem_substeps()},
+          {"coupled_cpu_ms_per_step", 1e3 * coupled_s},
+          {"fluid_only_cpu_ms_per_step", 1e3 * fluid_s},
+          {"cost_over_fluid_only", coupled_s / fluid_s},
+          {"particle_cpu_us_per_bead_step", 1e6 * (coupled_s - fluid_s) / beads},
+          {"phase_share", shares}};
+}
+
+}  // namespace pf::app

@@ -1,0 +1,63 @@
+// `pipeflow bench --bed-beads`: dense beds scaled in bead count with the pipe's length, each
+// against the same lattice without beads (issue 16). Only the table's shape and its invariants are
+// checked here; the numbers are a benchmark's (bench/README.md), not a test's.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/app/cli_runner.hpp"
+
+namespace pf::app {
+namespace {
+
+using testing::run_pipeflow;
+using testing::write_temp_file;
+
+// A small bed: 10 beads of 4-6 mm in a 60 mm pipe of 30 mm, dx = 1 mm.
+constexpr const char* kSmallBed = R"(name: small-bed
+pipe: {length_m: 0.06, diameter_m: 0.03}
+initial_flow: {velocity_m_s: 0.5, velocity_is: bulk}
+particles:
+  layout: bed
+  count: 10
+  bed: {size_distribution: uniform, min_diameter_m: 0.004, max_diameter_m: 0.006, seed: 3}
+contact: {rolling_model: epsd, rolling_friction: 0.1}
+)";
+
+constexpr const char* kNoFluidBench = "bench --size 8x4 --threads 1 --seconds 0.001 --pipe 0 "
+                                      "--dem-disks 0 --coupled '' --json ";
+
+TEST(CliBench, BedBeadsScaleThePipeAndCompareWithTheFluidOnlyStep) {
+  const std::string scene = write_temp_file("bench_bed.yaml", kSmallBed);
+  const auto r = run_pipeflow(std::string(kNoFluidBench) + "--bed-scene " + scene +
+                              " --bed-beads 10 --bed-beads 20 --bed-steps 3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = nlohmann::json::parse(r.output);
+  std::vector<nlohmann::json> beds;
+  for (const auto& row : rows)
+    if (row["kernel"] == "dense_bed") beds.push_back(row);
+  ASSERT_EQ(beds.size(), 2u) << r.output;
+  EXPECT_EQ(beds[0]["beads"], 10);
+  EXPECT_EQ(beds[1]["beads"], 20);
+  // Twice the beads, twice the pipe: 60 then 120 cells along it, the same height.
+  EXPECT_EQ(beds[0]["nx"], 60);
+  EXPECT_EQ(beds[1]["nx"], 120);
+  EXPECT_EQ(beds[0]["ny"], beds[1]["ny"]);
+  for (const auto& bed : beds) {
+    EXPECT_GT(bed["cost_over_fluid_only"].get<double>(), 1.0) << bed.dump();
+    double shares = 0;
+    for (const auto& [phase, share] : bed["phase_share"].items()) shares += share.get<double>();
+    EXPECT_NEAR(shares, 1.0, 1e-9);
+  }
+}
+
+TEST(CliBench, BedBeadsNeedABedScene) {
+  const std::string scene =
+      write_temp_file("bench_not_bed.yaml", "particles: {count: 3, diameter_m: 0.02}\n");
+  const auto r = run_pipeflow(std::string(kNoFluidBench) + "--bed-scene " + scene + " --bed-beads 10");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("needs a scene with particles.layout: bed"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace pf::app
