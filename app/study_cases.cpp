@@ -22,7 +22,9 @@ StudyCases::StudyCases(StudySettings settings) : settings_(std::move(settings)) 
 
 std::string StudyCases::folder(const CaseKey& k) const {
   if (!k.scene_path.empty())
-    return (fs::path(settings_.out_dir) / "cases" / fs::path(k.scene_path).stem()).string();
+    return (fs::path(settings_.out_dir) / "cases" /
+            (k.name.empty() ? fs::path(k.scene_path).stem() : fs::path(k.name)))
+        .string();
   return (fs::path(settings_.out_dir) / "cases" /
           fmt::format("d{:g}mm_v{:g}", k.diameter_m * 1e3, k.velocity_m_s))
       .string();
@@ -46,6 +48,7 @@ std::vector<std::string> StudyCases::overrides(const CaseKey& k) const {
     if (!own_scene) o.push_back("run.duration_s=1.0");
     o.push_back("output.interval_s=0.02");
   }
+  if (own_scene) o.insert(o.end(), k.scene_overrides.begin(), k.scene_overrides.end());
   return o;
 }
 

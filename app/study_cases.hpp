@@ -20,8 +20,13 @@ struct CaseKey {
   // A scene of its own (its diameter, flow and duration as written; the keys
   // above only label it), or empty: the study's base scene at (d, V).
   std::string scene_path;
+  // With scene_path: the case's folder name (empty: the scene's stem) and --set overrides applied
+  // after the study's own, so that several cases can share one scene.
+  std::string name;
+  std::vector<std::string> scene_overrides;
   bool operator<(const CaseKey& o) const {
     if (scene_path != o.scene_path) return scene_path < o.scene_path;
+    if (name != o.name) return name < o.name;
     return diameter_m != o.diameter_m ? diameter_m < o.diameter_m : velocity_m_s < o.velocity_m_s;
   }
 };

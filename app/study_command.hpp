@@ -9,7 +9,8 @@
 namespace pf::app {
 
 // Names: validation, flow-sweep, diameter-sweep, saltation-table,
-// critical-velocity, velocity-curves, stable-velocity, all.
+// critical-velocity, velocity-curves, stable-velocity, all (those seven), and dense-bed (the
+// study's next step, issue 16; not in all).
 int study_command(const std::string& name, const StudySettings& settings);
 
 }  // namespace pf::app

@@ -1,0 +1,272 @@
+// The dense-bed study (see dense_bed_study.hpp).
+#include "app/dense_bed_study.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "app/csv_table.hpp"
+#include "app/json_file.hpp"
+#include "app/study_report.hpp"
+#include "engine/diag/bed_load_laws.hpp"
+
+namespace pf::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kBedScene = "scenes/dense-bed.yaml";
+// The scene's bed: 300 beads of 6-10 mm. Other sizes keep its height: count x d^2 constant.
+constexpr int kSceneBeads = 300;
+constexpr double kSceneMeanDiameter_m = 0.008;
+constexpr double kDuration_s = 0.15;
+constexpr double kQuickDuration_s = 0.03;
+// Material of the scene (scenes/dense-bed.yaml), for the dimensionless numbers.
+constexpr double kParticleDensity = 2650, kFluidDensity = 1000, kGravity = 9.81;
+// Random packings of spheres: 0.36 (close) to 0.40 (loose), the range a 3D bed would have.
+constexpr double kSpherePorosityLow = 0.36, kSpherePorosityHigh = 0.40;
+
+struct BedCase {
+  double velocity_m_s;
+  double min_diameter_m, max_diameter_m;
+  double mean_diameter_m() const { return 0.5 * (min_diameter_m + max_diameter_m); }
+};
+
+// The flow sweep at the scene's sizes, then two other sizes at V = 2 m/s.
+const std::vector<BedCase> kCases = {{1.0, 0.006, 0.010}, {2.0, 0.006, 0.010}, {3.0, 0.006, 0.010},
+                                     {2.0, 0.005, 0.008}, {2.0, 0.010, 0.014}};
+
+int bead_count(const BedCase& c, bool quick) {
+  const double ratio = kSceneMeanDiameter_m / c.mean_diameter_m();
+  const int count = static_cast<int>(std::lround(kSceneBeads * ratio * ratio));
+  return quick ? std::max(10, count / 10) : count;
+}
+
+CaseKey case_key(const BedCase& c, bool quick) {
+  CaseKey k(c.mean_diameter_m(), c.velocity_m_s, kBedScene);
+  k.name = fmt::format("bed_d{:g}-{:g}mm_v{:g}", 1e3 * c.min_diameter_m, 1e3 * c.max_diameter_m,
+                       c.velocity_m_s);
+  k.scene_overrides = {
+      fmt::format("name=dense-bed-d{:g}mm-v{:g}", 1e3 * c.mean_diameter_m(), c.velocity_m_s),
+      fmt::format("initial_flow.velocity_m_s={:g}", c.velocity_m_s),
+      fmt::format("drive.target_bulk_velocity_m_s={:g}", c.velocity_m_s),
+      fmt::format("particles.count={}", bead_count(c, quick)),
+      fmt::format("particles.bed.min_diameter_m={:g}", c.min_diameter_m),
+      fmt::format("particles.bed.max_diameter_m={:g}", c.max_diameter_m),
+      fmt::format("run.duration_s={:g}", quick ? kQuickDuration_s : kDuration_s),
+      fmt::format("output.interval_s={:g}", quick ? 0.005 : 0.01)};
+  return k;
+}
+
+// What a finished case says about its bed (summary.json "bed", bed_profile.csv).
+struct BedResult {
+  std::string status = "missing";
+  int beads = 0;
+  double median_diameter_m = 0;
+  bool settled = false;
+  double initial_porosity = 0;
+  double shields = 0, transport_m2_s = 0, transport_kg_s = 0, saltating_fraction = 0;
+  double porosity = 0, bed_shear_Pa = 0, mean_vx_m_s = 0;
+  // Mean bead v_x per layer over the second half of the run: layer mid-height (m) -> v_x.
+  std::map<double, double> profile;
+  std::string last_frame;
+};
+
+BedResult read_bed_result(const StudyCases& cases, const CaseKey& key) {
+  BedResult r;
+  const fs::path folder = cases.folder(key);
+  const nlohmann::json s = read_json_file(folder / "summary.json");
+  if (s.is_null()) return r;
+  r.status = s.value("status", "unknown");
+  const nlohmann::json& bed = s["bed"];
+  if (!bed.is_object()) return r;
+  r.beads = bed.value("beads", 0);
+  r.median_diameter_m = bed.value("median_diameter_m", 0.0);
+  r.settled = bed.contains("settling") && bed["settling"].value("at_rest", false);
+  if (bed.contains("initial")) r.initial_porosity = bed["initial"].value("porosity", 0.0);
+  const nlohmann::json& m = bed["second_half_means"];
+  r.shields = m.value("shields_number", 0.0);
+  r.transport_m2_s = m.value("transport_m2_s", 0.0);
+  r.transport_kg_s = m.value("transport_kg_s", 0.0);
+  r.saltating_fraction = m.value("saltating_fraction", 0.0);
+  r.porosity = m.value("porosity", 0.0);
+  r.bed_shear_Pa = m.value("bed_shear_Pa", 0.0);
+  r.mean_vx_m_s = m.value("mean_vx_m_s", 0.0);
+
+  const CsvTable profile = read_csv_table((folder / "bed_profile.csv").string());
+  const int time = profile.column("time_s"), bottom = profile.column("bottom_m"),
+            top = profile.column("top_m"), vx = profile.column("mean_vx_m_s");
+  if (time >= 0 && bottom >= 0 && top >= 0 && vx >= 0 && !profile.rows.empty()) {
+    const double half_s = 0.5 * profile.rows.back()[time];
+    std::map<double, std::pair<double, int>> sums;
+    for (const auto& row : profile.rows) {
+      if (row[time] < half_s) continue;
+      auto& [sum, n] = sums[0.5 * (row[bottom] + row[top])];
+      sum += row[vx];
+      ++n;
+    }
+    for (const auto& [height, sum_n] : sums) r.profile[height] = sum_n.first / sum_n.second;
+  }
+  const fs::path frames = folder / "frames";
+  if (fs::is_directory(frames))
+    for (const auto& e : fs::directory_iterator(frames))
+      if (e.path().extension() == ".png" && e.path().string() > r.last_frame)
+        r.last_frame = e.path().string();
+  return r;
+}
+
+double einstein(const BedResult& r) {
+  return diag::einstein_number(r.transport_m2_s, kParticleDensity, kFluidDensity, kGravity,
+                               r.median_diameter_m);
+}
+
+// Kozeny-Carman: permeability proportional to eps^3 / (1 - eps)^2 at the same grain size.
+double kozeny_carman(double porosity) {
+  return porosity * porosity * porosity / ((1 - porosity) * (1 - porosity));
+}
+
+std::string label(const BedCase& c) {
+  return fmt::format("V = {:g} m/s, d = {:g}-{:g} mm", c.velocity_m_s, 1e3 * c.min_diameter_m,
+                     1e3 * c.max_diameter_m);
+}
+
+}  // namespace
+
+int dense_bed_study(StudyCases& cases) {
+  const bool quick = cases.settings().quick;
+  std::vector<CaseKey> keys;
+  for (const BedCase& c : kCases) keys.push_back(case_key(c, quick));
+  const int code = cases.ensure(keys);
+
+  const std::string settings =
+      quick ? "> **Quick run**: dx = 2 mm, dt = 2e-5 s, a tenth of the beads, 0.03 s per case — "
+              "for checking the pipeline, not for the numbers."
+            : fmt::format("Base scene `{}` (0.5 m x 0.1 m pipe, dx = 1 mm, dt = 1e-5 s, pump at "
+                          "bulk V, regularized BGK with LES and the mixing-length wall model), "
+                          "{:g} s per case; beds of {} beads of 6-10 mm and as many of the other "
+                          "sizes as keep the same bed height (count x d^2 fixed). Rates and the "
+                          "Shields number are means over the second half of each run.",
+                          kBedScene, kDuration_s, kSceneBeads);
+  Report report(cases, "dense-bed", "Dense beds: transport against the Shields number", settings);
+
+  std::vector<BedResult> results;
+  for (const CaseKey& k : keys) results.push_back(read_bed_result(cases, k));
+
+  std::vector<std::vector<std::string>> rows;
+  std::vector<double> theta, q_star;
+  for (std::size_t n = 0; n < kCases.size(); ++n) {
+    const BedCase& c = kCases[n];
+    const BedResult& r = results[n];
+    const double q = einstein(r);
+    rows.push_back({fmt::format("{:g}", c.velocity_m_s),
+                    fmt::format("{:g}-{:g}", 1e3 * c.min_diameter_m, 1e3 * c.max_diameter_m),
+                    fmt::format("{:.2f}", 1e3 * r.median_diameter_m), fmt::format("{}", r.beads),
+                    r.status, r.settled ? "yes" : "no", fmt::format("{:.3f}", r.bed_shear_Pa),
+                    fmt::format("{:.4f}", r.shields), fmt::format("{:.3e}", r.transport_m2_s),
+                    fmt::format("{:.4f}", q), fmt::format("{:.4f}", diag::meyer_peter_mueller(r.shields)),
+                    fmt::format("{:.4f}", diag::wong_parker(r.shields)),
+                    fmt::format("{:.3f}", r.mean_vx_m_s), fmt::format("{:.1f}", 100 * r.saltating_fraction),
+                    fmt::format("{:.3f}", r.porosity)});
+    if (r.status == "completed") {
+      theta.push_back(r.shields);
+      q_star.push_back(q);
+    }
+  }
+  report.paragraph(
+      "q_s is the beads' area flux per unit width (m^2/s, the 2D bed-load rate: the sum of "
+      "pi r^2 v_x / L), q* = q_s / (sqrt(R g d50) d50) with R = 1.65, theta = tau_b / ((rho_s - "
+      "rho_f) g d50), and tau_b the bed's share of the pump's pressure gradient, "
+      "G (D - h_b) - tau_top (docs/method.md section 10). MPM: Meyer-Peter & Mueller 1948, "
+      "q* = 8 (theta - 0.047)^1.5; WP: Wong & Parker 2006, q* = 3.97 (theta - 0.0495)^1.5.");
+  report.table("dense_bed.csv",
+               {"V_m_s", "d_mm", "d50_mm", "beads", "status", "settled", "tau_b_Pa", "theta",
+                "q_s_m2_s", "q_star", "q_star_MPM", "q_star_WP", "bead_vx_m_s",
+                "saltating_pct", "porosity"},
+               rows);
+
+  if (!theta.empty()) {
+    const double top = std::max(0.1, 1.1 * *std::max_element(theta.begin(), theta.end()));
+    std::vector<double> law_theta, mpm, wp;
+    for (int k = 0; k <= 60; ++k) {
+      const double t = top * k / 60.0;
+      law_theta.push_back(t);
+      mpm.push_back(diag::meyer_peter_mueller(t));
+      wp.push_back(diag::wong_parker(t));
+    }
+    report.chart("transport_law.png",
+                 chart_spec("Bed-load rate against the Shields number", "theta", "q*",
+                            {{"pipeflow (2D disks)", theta, q_star, render::ChartSeries::Style::kPoints, {}},
+                             {"Meyer-Peter & Mueller 1948", law_theta, mpm, render::ChartSeries::Style::kLine, {}},
+                             {"Wong & Parker 2006", law_theta, wp, render::ChartSeries::Style::kLine, {}}}));
+    std::string ratios;
+    for (std::size_t n = 0; n < kCases.size(); ++n) {
+      const BedResult& r = results[n];
+      if (r.status != "completed") continue;
+      const double wp_q = diag::wong_parker(r.shields);
+      ratios += fmt::format("- {}: theta = {:.3f}, q* = {:.4f}; {}\n", label(kCases[n]), r.shields,
+                            einstein(r),
+                            wp_q > 0 ? fmt::format("{:.2f} x Wong & Parker, {:.2f} x MPM",
+                                                   einstein(r) / wp_q,
+                                                   einstein(r) / diag::meyer_peter_mueller(r.shields))
+                                     : "below both laws' threshold (they give no transport)");
+    }
+    report.paragraph("Each case against the laws at its own theta:\n\n" + ratios);
+  }
+
+  std::vector<render::ChartSeries> profiles;
+  for (std::size_t n = 0; n < kCases.size(); ++n) {
+    if (kCases[n].min_diameter_m != kCases.front().min_diameter_m || results[n].profile.empty())
+      continue;
+    render::ChartSeries s{fmt::format("V = {:g} m/s", kCases[n].velocity_m_s), {}, {}, render::ChartSeries::Style::kLinePoints, {}};
+    for (const auto& [height_m, vx] : results[n].profile) {
+      s.x.push_back(vx);
+      s.y.push_back(1e3 * height_m);
+    }
+    profiles.push_back(s);
+  }
+  if (!profiles.empty())
+    report.chart("bed_velocity_profiles.png",
+                 chart_spec("Bead velocity against height, d = 6-10 mm (second half of the run)",
+                            "mean bead v_x (m/s)", "height above the bottom wall (mm)", profiles));
+
+  // The 2D limit: a disk bed packs denser than a sphere bed and lets less water through it.
+  double porosity_sum = 0;
+  int porosity_n = 0;
+  for (const BedResult& r : results)
+    if (r.initial_porosity > 0) {
+      porosity_sum += r.initial_porosity;
+      ++porosity_n;
+    }
+  if (porosity_n > 0) {
+    const double eps = porosity_sum / porosity_n;
+    report.paragraph(fmt::format(
+        "**The 2D limit, measured.** The deposited disk beds have a porosity of {:.3f} (mean of "
+        "the {} beds before the flow starts), against {:.2f}-{:.2f} for random packings of "
+        "spheres. By the Kozeny-Carman form (permeability proportional to eps^3 / (1 - eps)^2 at "
+        "the same grain size) a sphere bed would let {:.2g}-{:.2g} times as much water through "
+        "it. Besides, a disk row is a wall along the slab's whole thickness: between touching "
+        "disks no water passes at all, where it flows round and between spheres. The flow over "
+        "a 2D bed therefore sees a nearly impermeable floor, and the beads below the surface "
+        "are shielded more than in a 3D bed.",
+        eps, porosity_n, kSpherePorosityLow, kSpherePorosityHigh,
+        kozeny_carman(kSpherePorosityLow) / kozeny_carman(eps),
+        kozeny_carman(kSpherePorosityHigh) / kozeny_carman(eps)));
+  }
+  std::vector<CaseResult> frames;
+  for (std::size_t n = 0; n < kCases.size(); ++n) {
+    CaseResult c;
+    c.last_frame = results[n].last_frame;
+    frames.push_back(c);
+  }
+  report.stacked("beds_at_the_end.png", frames, "Every case's last frame, in the table's order");
+  report.finish();
+  return code;
+}
+
+}  // namespace pf::app
