@@ -97,20 +97,16 @@ const render::FrameData& FrameAdapter::frame(sim::Simulation& simulation) {
   return frame_;
 }
 
-// The initial power law u(y) (docs/method.md section 6) on the frame's rows, in SI: the profile
-// is linear in its centreline velocity, so the SI centreline gives SI velocities.
+// The power law the run started from (docs/method.md section 6), over a bed from its surface up,
+// on the frame's rows in SI.
 void FrameAdapter::fill_initial_profile(const sim::Simulation& simulation) {
-  const sim::InitialFlowConfig& init = simulation.config().initial_flow;
-  lbm::PowerLawProfile profile;
-  profile.exponent = init.exponent;
-  profile.centreline_velocity =
-      init.velocity_is_bulk ? init.velocity_m_s / lbm::power_law_bulk_ratio(init.exponent)
-                            : init.velocity_m_s;
+  lbm::PowerLawProfile profile = simulation.initial_profile();
+  profile.perturbation = 0;
   frame_.reference_profile_m_s.resize(static_cast<std::size_t>(frame_.ny));
   for (int j = 0; j < frame_.ny; ++j)
     frame_.reference_profile_m_s[static_cast<std::size_t>(j)] =
-        lbm::power_law_velocity(profile, frame_.ny, j);
-  frame_.reference_profile_name = fmt::format("initial power law, n = {:g}", init.exponent);
+        simulation.units().velocity_to_si(lbm::power_law_velocity(profile, frame_.ny, j));
+  frame_.reference_profile_name = fmt::format("initial power law, n = {:g}", profile.exponent);
 }
 
 }  // namespace pf::app

@@ -155,6 +155,7 @@ Simulation::Simulation(const SimulationConfig& config)
   profile.centreline_velocity = initial_centreline_velocity(
       init, units_, lbm::power_law_bulk_ratio(init.exponent) * free_share);
   lbm::power_law_fields(profile, fluid_.nx(), fluid_.ny(), macroscopic_);
+  initial_profile_ = profile;
 
   if (closed_box()) {
     std::vector<std::uint32_t> end_wall;

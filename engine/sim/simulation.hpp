@@ -12,6 +12,7 @@
 #include "engine/lbm/body_force_drive.hpp"
 #include "engine/lbm/flow_diagnostics.hpp"
 #include "engine/lbm/fluid_solver.hpp"
+#include "engine/lbm/initial_profile.hpp"
 #include "engine/sim/phase_timers.hpp"
 #include "engine/sim/simulation_config.hpp"
 
@@ -101,6 +102,8 @@ class Simulation {
   double last_bulk_velocity() const { return last_bulk_velocity_; }
   // Set for a `bed` layout only.
   const std::optional<BedSettlingReport>& bed_settling() const { return bed_settling_; }
+  // The power law the flow started from, lattice units (over a bed: from its surface up).
+  const lbm::PowerLawProfile& initial_profile() const { return initial_profile_; }
   const lbm::MixingLengthWallModel* wall_model() const {
     return wall_model_ ? &*wall_model_ : nullptr;
   }
@@ -136,6 +139,7 @@ class Simulation {
   std::vector<double> wall_acceleration_bottom_, wall_acceleration_top_;
   std::optional<dem::DemSystem> dem_;
   std::optional<BedSettlingReport> bed_settling_;
+  lbm::PowerLawProfile initial_profile_;  // lattice units
   imb::ImbCoupling imb_;
   std::vector<imb::SolidBody> bodies_;
   std::vector<imb::BodyLoad> loads_;
