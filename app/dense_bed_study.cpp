@@ -39,7 +39,8 @@ struct BedCase {
 };
 
 // The flow sweep at the scene's sizes, then two other sizes at V = 2 m/s.
-const std::vector<BedCase> kCases = {{1.0, 0.006, 0.010}, {2.0, 0.006, 0.010}, {3.0, 0.006, 0.010},
+const std::vector<BedCase> kCases = {{0.5, 0.006, 0.010}, {1.0, 0.006, 0.010}, {2.0, 0.006, 0.010},
+                                     {3.0, 0.006, 0.010},
                                      {2.0, 0.005, 0.008}, {2.0, 0.010, 0.014}};
 
 int bead_count(const BedCase& c, bool quick) {
@@ -70,7 +71,10 @@ struct BedResult {
   int beads = 0;
   double median_diameter_m = 0;
   bool settled = false;
-  double initial_porosity = 0;
+  double initial_porosity = 0, initial_surface_m = 0;
+  double friction = 0;  // the contacts' Coulomb mu, the floor's too
+  double hydrodynamic_radius_ratio = 1;
+  double dx_m = 1e-3;
   double shields = 0, transport_m2_s = 0, transport_kg_s = 0, saltating_fraction = 0;
   double porosity = 0, bed_shear_Pa = 0, mean_vx_m_s = 0;
   // Mean bead v_x per layer over the second half of the run: layer mid-height (m) -> v_x.
@@ -89,7 +93,13 @@ BedResult read_bed_result(const StudyCases& cases, const CaseKey& key) {
   r.beads = bed.value("beads", 0);
   r.median_diameter_m = bed.value("median_diameter_m", 0.0);
   r.settled = bed.contains("settling") && bed["settling"].value("at_rest", false);
-  if (bed.contains("initial")) r.initial_porosity = bed["initial"].value("porosity", 0.0);
+  if (bed.contains("initial")) {
+    r.initial_porosity = bed["initial"].value("porosity", 0.0);
+    r.initial_surface_m = bed["initial"].value("surface_height_m", 0.0);
+  }
+  r.friction = s["scene"]["contact"].value("friction", 0.0);
+  r.hydrodynamic_radius_ratio = s["scene"]["coupling"].value("hydrodynamic_radius_ratio", 1.0);
+  r.dx_m = s["scene"]["lattice"].value("dx_m", 1e-3);
   const nlohmann::json& m = bed["second_half_means"];
   r.shields = m.value("shields_number", 0.0);
   r.transport_m2_s = m.value("transport_m2_s", 0.0);
@@ -119,6 +129,16 @@ BedResult read_bed_result(const StudyCases& cases, const CaseKey& key) {
       if (e.path().extension() == ".png" && e.path().string() > r.last_frame)
         r.last_frame = e.path().string();
   return r;
+}
+
+// The Shields number at which the fluid's shear on the bed surface equals the Coulomb friction of
+// the whole bed's buoyant weight on the pipe floor, mu (1 - eps) h_b (rho_s - rho_f) g: beyond it
+// the bed can slide as a plug (Wilson's sliding bed in pipelines), which no bed-load law for a
+// bed on a fixed sub-bed describes.
+double sliding_shields(const BedResult& r) {
+  return r.median_diameter_m > 0
+             ? r.friction * (1 - r.initial_porosity) * r.initial_surface_m / r.median_diameter_m
+             : 0.0;
 }
 
 double einstein(const BedResult& r) {
@@ -168,7 +188,8 @@ int dense_bed_study(StudyCases& cases) {
                     fmt::format("{:g}-{:g}", 1e3 * c.min_diameter_m, 1e3 * c.max_diameter_m),
                     fmt::format("{:.2f}", 1e3 * r.median_diameter_m), fmt::format("{}", r.beads),
                     r.status, r.settled ? "yes" : "no", fmt::format("{:.3f}", r.bed_shear_Pa),
-                    fmt::format("{:.4f}", r.shields), fmt::format("{:.3e}", r.transport_m2_s),
+                    fmt::format("{:.4f}", r.shields), fmt::format("{:.3f}", sliding_shields(r)),
+                    fmt::format("{:.3e}", r.transport_m2_s),
                     fmt::format("{:.4f}", q), fmt::format("{:.4f}", diag::meyer_peter_mueller(r.shields)),
                     fmt::format("{:.4f}", diag::wong_parker(r.shields)),
                     fmt::format("{:.3f}", r.mean_vx_m_s), fmt::format("{:.1f}", 100 * r.saltating_fraction),
@@ -182,11 +203,15 @@ int dense_bed_study(StudyCases& cases) {
       "q_s is the beads' area flux per unit width (m^2/s, the 2D bed-load rate: the sum of "
       "pi r^2 v_x / L), q* = q_s / (sqrt(R g d50) d50) with R = 1.65, theta = tau_b / ((rho_s - "
       "rho_f) g d50), and tau_b the bed's share of the pump's pressure gradient, "
-      "G (D - h_b) - tau_top (docs/method.md section 10). MPM: Meyer-Peter & Mueller 1948, "
+      "G (D - h_b) - tau_top (docs/method.md section 10). theta_slide = mu (1 - eps) h_b / d50 "
+      "is the Shields number at which that shear equals the Coulomb friction (mu of the "
+      "contacts) of the whole bed's buoyant weight on the pipe floor: near it the bed can "
+      "slide as a plug, the sliding bed of slurry pipelines, which a law for grains moving "
+      "over a fixed sub-bed does not describe. MPM: Meyer-Peter & Mueller 1948, "
       "q* = 8 (theta - 0.047)^1.5; WP: Wong & Parker 2006, q* = 3.97 (theta - 0.0495)^1.5.");
   report.table("dense_bed.csv",
                {"V_m_s", "d_mm", "d50_mm", "beads", "status", "settled", "tau_b_Pa", "theta",
-                "q_s_m2_s", "q_star", "q_star_MPM", "q_star_WP", "bead_vx_m_s",
+                "theta_slide", "q_s_m2_s", "q_star", "q_star_MPM", "q_star_WP", "bead_vx_m_s",
                 "saltating_pct", "porosity"},
                rows);
 
@@ -209,8 +234,9 @@ int dense_bed_study(StudyCases& cases) {
       const BedResult& r = results[n];
       if (r.status != "completed") continue;
       const double wp_q = diag::wong_parker(r.shields);
-      ratios += fmt::format("- {}: theta = {:.3f}, q* = {:.4f}; {}\n", label(kCases[n]), r.shields,
-                            einstein(r),
+      ratios += fmt::format("- {}: theta = {:.3f} ({:.2f} theta_slide), q* = {:.4f}; {}\n",
+                            label(kCases[n]), r.shields,
+                            sliding_shields(r) > 0 ? r.shields / sliding_shields(r) : 0.0, einstein(r),
                             wp_q > 0 ? fmt::format("{:.2f} x Wong & Parker, {:.2f} x MPM",
                                                    einstein(r) / wp_q,
                                                    einstein(r) / diag::meyer_peter_mueller(r.shields))
@@ -235,28 +261,39 @@ int dense_bed_study(StudyCases& cases) {
                  chart_spec("Bead velocity against height, d = 6-10 mm (second half of the run)",
                             "mean bead v_x (m/s)", "height above the bottom wall (mm)", profiles));
 
-  // The 2D limit: a disk bed packs denser than a sphere bed and lets less water through it.
-  double porosity_sum = 0;
+  // The 2D limit: a disk bed packs denser than a sphere bed, and its pores are slits.
+  double porosity_sum = 0, smallest_d50 = INFINITY;
   int porosity_n = 0;
   for (const BedResult& r : results)
     if (r.initial_porosity > 0) {
       porosity_sum += r.initial_porosity;
       ++porosity_n;
+      smallest_d50 = std::min(smallest_d50, r.median_diameter_m);
     }
   if (porosity_n > 0) {
     const double eps = porosity_sum / porosity_n;
+    const double ratio = results.front().hydrodynamic_radius_ratio;
+    // The fluid sees each disk at radius ratio x R: its solid fraction scales with ratio^2.
+    const double hydraulic_eps = 1 - ratio * ratio * (1 - eps);
+    const double throat_m = (1 - ratio) * smallest_d50;  // 2 (R - r_h) between touching disks
     report.paragraph(fmt::format(
         "**The 2D limit, measured.** The deposited disk beds have a porosity of {:.3f} (mean of "
         "the {} beds before the flow starts), against {:.2f}-{:.2f} for random packings of "
-        "spheres. By the Kozeny-Carman form (permeability proportional to eps^3 / (1 - eps)^2 at "
-        "the same grain size) a sphere bed would let {:.2g}-{:.2g} times as much water through "
-        "it. Besides, a disk row is a wall along the slab's whole thickness: between touching "
-        "disks no water passes at all, where it flows round and between spheres. The flow over "
-        "a 2D bed therefore sees a nearly impermeable floor, and the beads below the surface "
-        "are shielded more than in a 3D bed.",
-        eps, porosity_n, kSpherePorosityLow, kSpherePorosityHigh,
-        kozeny_carman(kSpherePorosityLow) / kozeny_carman(eps),
-        kozeny_carman(kSpherePorosityHigh) / kozeny_carman(eps)));
+        "spheres: disks pack denser, and every pore is a slit through the slab's whole "
+        "thickness, closed where two disks touch. The fluid sees each disk at {:.3f} R "
+        "(`coupling.hydrodynamic_radius_ratio`, the disk-for-sphere mapping of "
+        "docs/validation.md), so the bed's porosity as the fluid sees it is 1 - {:.3f}^2 (1 - "
+        "{:.3f}) = {:.3f}, and two touching disks leave a throat of 2 (R - r_h) = {:.2f} mm "
+        "for the smallest median size ({:.1f} lattice cells at dx = {:g} mm). By porosity alone "
+        "(Kozeny-Carman, permeability proportional to eps^3 / (1 - eps)^2) the mapped bed would "
+        "be {:.1f}-{:.1f} times as permeable as a sphere bed; but its seepage runs through "
+        "throats one or two cells wide, which the lattice does not resolve, and through "
+        "channels that a 3D bed would connect in a second direction. The seepage through these "
+        "beds is therefore the least trustworthy part of the 2D model.",
+        eps, porosity_n, kSpherePorosityLow, kSpherePorosityHigh, ratio, ratio, eps,
+        hydraulic_eps, 1e3 * throat_m, throat_m / results.front().dx_m, 1e3 * results.front().dx_m,
+        kozeny_carman(hydraulic_eps) / kozeny_carman(kSpherePorosityHigh),
+        kozeny_carman(hydraulic_eps) / kozeny_carman(kSpherePorosityLow)));
   }
   std::vector<CaseResult> frames;
   for (std::size_t n = 0; n < kCases.size(); ++n) {
