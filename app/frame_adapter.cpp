@@ -36,18 +36,22 @@ void FrameAdapter::fill_fluid(const lbm::MacroscopicFields& m, const UnitConvert
   frame_.density_kg_m3 = density_kg_m3_;
 }
 
-const render::FrameData& FrameAdapter::frame(sim::PipeSimulation& simulation) {
-  lbm::axial_mid_plane(simulation.fluid(), simulation.macroscopic(), plane_);
-  fill_fluid(plane_, simulation.units(), simulation.fluid().nx(), simulation.fluid().n() - 2,
+const render::FrameData& FrameAdapter::frame(const sim::PipeSimulation& simulation,
+                                             const lbm::PipeMacroscopic& whole) {
+  lbm::axial_mid_plane(simulation.fluid(), whole, plane_);
+  fill_fluid(plane_, simulation.units(), simulation.fluid().slab().global_planes,
+             simulation.fluid().n() - 2,
              simulation.time_s(), simulation.config().initial_flow.velocity_m_s);
   frame_.solid_fraction = {};
   frame_.particles.clear();
   return frame_;
 }
 
-const render::VolumeData& FrameAdapter::volume(sim::PipeSimulation& simulation) {
-  const lbm::PipeMacroscopic& m = simulation.macroscopic();
+const render::VolumeData& FrameAdapter::volume(const sim::PipeSimulation& simulation,
+                                               const lbm::PipeMacroscopic& whole) {
+  const lbm::PipeMacroscopic& m = whole;
   const lbm::PipeFluidSolver& fluid = simulation.fluid();
+  const int nx = fluid.slab().global_planes;
   const UnitConverter& u = simulation.units();
   const auto velocity = [&u](double v) { return u.velocity_to_si(v); };
   to_si(m.ux, ux_m_s_, velocity);
@@ -58,10 +62,10 @@ const render::VolumeData& FrameAdapter::volume(sim::PipeSimulation& simulation) 
   solid_.resize(n);
   for (std::size_t c = 0; c < n; ++c) {
     // PipeLattice::index: x fastest, then y, then z; a row is fluid or solid along its length.
-    const std::size_t row = c / static_cast<std::size_t>(fluid.nx());
+    const std::size_t row = c / static_cast<std::size_t>(nx);
     solid_[c] = fluid.is_fluid(static_cast<int>(row % fluid.n()), static_cast<int>(row / fluid.n())) ? 0.0 : 1.0;
   }
-  volume_ = {simulation.time_s(), fluid.nx(), fluid.n(), fluid.n(), u.dx_m(),
+  volume_ = {simulation.time_s(), nx, fluid.n(), fluid.n(), u.dx_m(),
              ux_m_s_, uy_m_s_, uz_m_s_, density_kg_m3_, solid_};
   return volume_;
 }

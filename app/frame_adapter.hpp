@@ -16,10 +16,13 @@ class FrameAdapter {
   explicit FrameAdapter(std::string scene_name) : scene_name_(std::move(scene_name)) {}
   // The returned frame refers to this adapter's buffers until the next call.
   const render::FrameData& frame(sim::Simulation& simulation);
-  // A 3D pipe run: its vertical mid-plane through the axis (pipe_mid_plane.hpp).
-  const render::FrameData& frame(sim::PipeSimulation& simulation);
+  // A 3D pipe run: the vertical mid-plane through the axis (pipe_mid_plane.hpp)
+  // of `whole`, the whole pipe's fields (PipeSimulation::whole_macroscopic()).
+  const render::FrameData& frame(const sim::PipeSimulation& simulation,
+                                 const lbm::PipeMacroscopic& whole);
   // The whole 3D field of a pipe run, for the .vti files (x along the axis).
-  const render::VolumeData& volume(sim::PipeSimulation& simulation);
+  const render::VolumeData& volume(const sim::PipeSimulation& simulation,
+                                   const lbm::PipeMacroscopic& whole);
 
  private:
   // The fluid of an nx x ny plane in SI units, with the frame's title fields.

@@ -11,6 +11,12 @@ bool MpiSession::launched_by_mpirun() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
 }
 
+bool MpiSession::initialized() {
+  int flag = 0;
+  MPI_Initialized(&flag);
+  return flag != 0;
+}
+
 MpiSession::MpiSession() {
   if (!launched_by_mpirun()) return;
   MPI_Init(nullptr, nullptr);

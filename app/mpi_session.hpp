@@ -18,6 +18,8 @@ class MpiSession {
   int max_over_ranks(int value) const;
 
   static bool launched_by_mpirun();
+  // MPI is already initialised in this process (by an enclosing session).
+  static bool initialized();
 
  private:
   bool active_ = false;

@@ -4,51 +4,83 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "app/atomic_file.hpp"
 #include "app/drawing.hpp"
 #include "app/frame_adapter.hpp"
+#include "app/mpi_session.hpp"
+#include "app/mpi_slab_communicator.hpp"
 #include "app/progress_reporter.hpp"
 #include "app/run_recorders.hpp"
+#include "app/run_resume.hpp"
 #include "app/run_summary.hpp"
 #include "app/scene_error.hpp"
 #include "app/scene_json.hpp"
 #include "app/stop_signal.hpp"
+#include "engine/sim/pipe_checkpoint.hpp"
 #include "engine/sim/pipe_simulation.hpp"
 
 namespace pf::app {
 
 int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest& request) {
-  if (request.resume || request.checkpoint_every_s > 0) {
-    fmt::print(stderr, "error: {}: checkpoints and resume are not available for geometry pipe3d yet\n",
-               scene.file);
-    return kExitBadInput;
+  // Started by mpirun, the ranks share the pipe, one slab of x-planes each, and
+  // rank 0 writes every output; inside an mpirun sweep (MPI already up) each
+  // rank runs its own case whole.
+  std::optional<MpiSession> mpi;
+  std::unique_ptr<MpiSlabCommunicator> mpi_comm;
+  if (MpiSession::launched_by_mpirun() && !MpiSession::initialized()) {
+    mpi.emplace();
+    mpi_comm = std::make_unique<MpiSlabCommunicator>();
   }
+  SlabCommunicator& comm = mpi_comm ? static_cast<SlabCommunicator&>(*mpi_comm) : single_rank();
+  const bool first = comm.is_first();
+  const bool quiet = request.quiet || !first;
   std::unique_ptr<sim::PipeSimulation> simulation;
   try {
-    simulation = std::make_unique<sim::PipeSimulation>(scene.simulation);
-    write_file_atomically(out_dir + "/" + kSceneEchoFile, scene_to_json(scene).dump(2) + "\n");
+    simulation = std::make_unique<sim::PipeSimulation>(scene.simulation, comm);
   } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "error: {}: {}\n", scene.file, e.what());
+    if (first) fmt::print(stderr, "error: {}: {}\n", scene.file, e.what());
     return kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "error: {}\n", e.what());
-    return 1;
   }
+  const std::string hash = scene_hash(scene);
+  const std::string checkpoint_path = out_dir + "/" + kCheckpointFile;
+  OutputMarks resumed;
+  try {
+    // Every rank reads the checkpoint for its slab; rank 0 cuts the CSV back.
+    if (request.resume) {
+      sim::CheckpointMeta expected;
+      expected.scene_hash = hash;
+      resumed = OutputMarks::from_blob(
+          sim::restore_pipe_checkpoint(checkpoint_path, *simulation, expected).application);
+      if (first) truncate_csv(out_dir + "/flow.csv", resumed.flow_csv_bytes);
+    } else if (first) {
+      write_file_atomically(out_dir + "/" + kSceneEchoFile, scene_to_json(scene).dump(2) + "\n");
+    }
+  } catch (const std::exception& e) {
+    if (first) fmt::print(stderr, "error: {}\n", e.what());
+    return request.resume ? kExitBadInput : 1;
+  }
+  const double checkpoint_every_s =
+      request.checkpoint_every_s > 0 ? request.checkpoint_every_s : resumed.checkpoint_every_s;
   install_stop_handlers();
   const double dt = scene.simulation.lattice.dt_s;
   const long total_steps = std::lround(scene.run.duration_s / dt);
   const long output_every = std::max(1L, std::lround(scene.output.interval_s / dt));
+  const long checkpoint_every =
+      checkpoint_every_s > 0 ? std::max(1L, std::lround(checkpoint_every_s / dt)) : 0;
   const lbm::PipeFluidSolver& fluid = simulation->fluid();
-  const long cells = static_cast<long>(fluid.fluid_cells());
-  if (!request.quiet)
+  const long cells = static_cast<long>(fluid.global_fluid_cells());
+  if (!quiet)
     fmt::print(stderr,
-               "pipeflow run {}: 3D pipe, {} x {} x {} D3Q19 lattice ({} fluid cells), tau0 = "
-               "{:.6f}, {} steps of {} s -> {}\n",
-               scene.name, fluid.nx(), fluid.n(), fluid.n(), cells, fluid.collision().tau0,
-               total_steps, dt, out_dir);
+               "pipeflow {} {}: 3D pipe, {} x {} x {} D3Q19 lattice ({} fluid cells) on {} "
+               "rank(s), tau0 = {:.6f}, steps {} to {} of {} s -> {}\n",
+               request.resume ? "resume" : "run", scene.name, fluid.slab().global_planes,
+               fluid.n(), fluid.n(), cells, comm.ranks(), fluid.collision().tau0,
+               simulation->step_count(), total_steps, dt, out_dir);
 
   const OutputSettings& o = scene.output;
   RunStatus status = RunStatus::kCompleted;
@@ -57,32 +89,71 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
   long frames = 0;
   sim::FlowSample last;
   const auto start = std::chrono::steady_clock::now();
+  const auto wall = [&] {
+    return resumed.wall_time_s +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   std::unique_ptr<FilmRecorder> film;
   std::unique_ptr<VolumeRecorder> volume;
   try {
-    FlowRecorder flow(out_dir + "/flow.csv", false);
+    std::optional<FlowRecorder> flow;
+    if (first) flow.emplace(out_dir + "/flow.csv", request.resume);
     FrameAdapter adapter(scene.name);
     // The films and the mid-plane .vti as in 2D; with output.vtk also the whole 3D field.
-    if (o.png_frames || o.video || o.vtk)
-      film = make_film_recorder(out_dir, scene.name, o, {o.png_frames, o.video, o.vtk, 0, ""});
-    if (o.vtk) volume = make_volume_recorder(out_dir, scene.name);
+    // A resumed run continues the frame numbering in a new video segment, as in 2D.
+    const bool pictures = o.png_frames || o.video || o.vtk;
+    render::RecorderOutputs files{o.png_frames, o.video, o.vtk, 0, ""};
+    const int segment = request.resume ? resumed.video_segment + 1 : 0;
+    if (request.resume) {
+      files.first_frame = resumed.frames;
+      files.video_stem = fmt::format("{}.part{}", scene.name, segment + 1);
+    }
+    if (first && pictures) film = make_film_recorder(out_dir, scene.name, o, files);
+    if (first && o.vtk) volume = make_volume_recorder(out_dir, scene.name);
+    // Collective: the sample and the gathered fields on every rank, the files on rank 0.
     const auto record = [&] {
-      flow.record(simulation->sample());
-      last = flow.last();
-      if (film) film->record(adapter.frame(*simulation));
-      if (volume) volume->record(adapter.volume(*simulation));
+      last = simulation->sample();
+      const lbm::PipeMacroscopic* whole = pictures ? &simulation->whole_macroscopic() : nullptr;
+      std::string failure;
+      if (first) {
+        try {
+          flow->record(last);
+          if (film) film->record(adapter.frame(*simulation, *whole));
+          if (volume) volume->record(adapter.volume(*simulation, *whole));
+        } catch (const std::exception& e) {
+          failure = e.what();
+          if (failure.empty()) failure = "writing the outputs failed";
+        }
+      }
+      if (comm.max_over_ranks(failure.empty() ? 0 : 1))
+        throw std::runtime_error(first ? failure : "rank 0 could not write the outputs");
     };
-    ProgressReporter progress(total_steps, scene.run.duration_s, cells, request.quiet);
-    record();
+    // Collective: rank 0 gathers the slabs and writes the whole pipe.
+    const auto checkpoint = [&] {
+      sim::CheckpointMeta meta;
+      meta.scene_hash = hash;
+      const long film_frames = film ? film->frames_recorded() : 0;
+      const long flow_bytes = flow ? flow->bytes() : 0;
+      meta.application =
+          OutputMarks{film_frames, flow_bytes, 0, 0, 0, segment, wall(), checkpoint_every_s}
+              .to_blob();
+      sim::write_pipe_checkpoint(checkpoint_path, *simulation, meta);
+    };
+    ProgressReporter progress(total_steps, scene.run.duration_s, cells, quiet);
+    if (!request.resume) record();
     while (simulation->step_count() < total_steps) {
       simulation->step();
       const long step = simulation->step_count();
       if (step % output_every == 0) record();
+      if (checkpoint_every > 0 && step % checkpoint_every == 0 && step < total_steps) checkpoint();
       progress.update(step, simulation->time_s());
-      if (const int signal = stop_requested()) {
+      // Every rank stops at the same step, or the others would wait for it forever.
+      if (const int signal = comm.max_over_ranks(stop_requested())) {
+        checkpoint();
         status = RunStatus::kInterrupted;
         exit_code = exit_code_for_signal(signal);
-        error = fmt::format("stopped by signal {} at step {}", signal, step);
+        error = fmt::format("stopped by signal {} at step {}; continue with: pipeflow resume {}",
+                            signal, step, out_dir);
         break;
       }
     }
@@ -99,8 +170,10 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
       exit_code = exit_code ? exit_code : 1;
     }
   }
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall_s = wall();
+  if (!first) return exit_code;
+  std::error_code ec;
+  if (status == RunStatus::kCompleted) std::filesystem::remove(checkpoint_path, ec);
   const nlohmann::json summary =
       pipe_run_summary(scene, *simulation, wall_s, status, error, last, frames);
   try {
@@ -109,7 +182,7 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
     fmt::print(stderr, "error: {}\n", e.what());
     return exit_code ? exit_code : 1;
   }
-  if (!request.quiet)
+  if (!quiet)
     fmt::print(stderr,
                "{}: {} steps, {:.4f} s simulated in {:.2f} s wall ({:.1f} MLUPS); bulk velocity "
                "{:.4f} m/s; {} frames\nwrote {}/summary.json\n",

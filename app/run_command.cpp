@@ -20,6 +20,7 @@
 #include "app/pipe_run.hpp"
 #include "app/progress_reporter.hpp"
 #include "app/run_recorders.hpp"
+#include "app/run_resume.hpp"
 #include "app/run_summary.hpp"
 #include "app/scene_error.hpp"
 #include "app/scene_json.hpp"
@@ -33,44 +34,6 @@ namespace pf::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Where the outputs stood at a checkpoint: what a resumed run continues from.
-// Stored in the checkpoint's application blob as JSON.
-struct OutputMarks {
-  long frames = 0;
-  long flow_csv_bytes = 0;
-  long particles_csv_bytes = 0;
-  long bed_csv_bytes = 0;  // bed layouts only
-  long bed_profile_csv_bytes = 0;
-  int video_segment = 0;  // a resumed run writes <scene>.part<N+1>.mp4
-  double wall_time_s = 0;
-  double checkpoint_every_s = 0;
-
-  std::string to_blob() const {
-    return nlohmann::json{{"frames", frames},
-                          {"flow_csv_bytes", flow_csv_bytes},
-                          {"particles_csv_bytes", particles_csv_bytes},
-                          {"bed_csv_bytes", bed_csv_bytes},
-                          {"bed_profile_csv_bytes", bed_profile_csv_bytes},
-                          {"video_segment", video_segment},
-                          {"wall_time_s", wall_time_s},
-                          {"checkpoint_every_s", checkpoint_every_s}}
-        .dump();
-  }
-  static OutputMarks from_blob(const std::string& blob) {
-    const nlohmann::json j = nlohmann::json::parse(blob);
-    OutputMarks m;
-    m.frames = j.at("frames");
-    m.flow_csv_bytes = j.at("flow_csv_bytes");
-    m.particles_csv_bytes = j.at("particles_csv_bytes");
-    m.bed_csv_bytes = j.value("bed_csv_bytes", 0L);
-    m.bed_profile_csv_bytes = j.value("bed_profile_csv_bytes", 0L);
-    m.video_segment = j.at("video_segment");
-    m.wall_time_s = j.at("wall_time_s");
-    m.checkpoint_every_s = j.at("checkpoint_every_s");
-    return m;
-  }
-};
 
 // Everything a run writes each output interval, in the order of docs/method.md section 6.
 class RunOutputs {
@@ -138,22 +101,6 @@ Scene load_scene_echo(const std::string& out_dir) {
     throw SceneError({p});
   }
   return load_scene(echo);
-}
-
-std::string scene_hash(const Scene& scene) {
-  return sim::hash_hex(sim::fnv1a_64(scene_to_json(scene).dump()));
-}
-
-// Cuts a CSV back to where it stood at the checkpoint: rows written after it
-// (before a stop or a crash) are written again by the resumed run.
-void truncate_csv(const std::string& path, long bytes) {
-  std::error_code ec;
-  if (!fs::exists(path) || static_cast<long>(fs::file_size(path)) < bytes)
-    throw sim::CheckpointError(fmt::format("{} is shorter than at the checkpoint ({} bytes): the run "
-                                           "folder does not belong to this checkpoint",
-                                           path, bytes));
-  fs::resize_file(path, static_cast<std::uintmax_t>(bytes), ec);
-  if (ec) throw sim::CheckpointError(fmt::format("cannot cut back {}: {}", path, ec.message()));
 }
 
 }  // namespace

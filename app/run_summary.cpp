@@ -87,13 +87,14 @@ nlohmann::json pipe_run_summary(const Scene& scene, sim::PipeSimulation& simulat
   // MLUPS of the cells the kernel updates: the fluid cells.
   nlohmann::json j = summary_head(scene, status, error, simulation.step_count(),
                                   simulation.time_s(), wall_s,
-                                  static_cast<double>(fluid.fluid_cells()), frames,
+                                  static_cast<double>(fluid.global_fluid_cells()), frames,
                                   simulation.timers(), flow);
   j["lattice"] = {{"velocity_set", "D3Q19"},
-                  {"nx", fluid.nx()},
+                  {"nx", fluid.slab().global_planes},
                   {"ny", fluid.n()},
                   {"nz", fluid.n()},
-                  {"fluid_cells", fluid.fluid_cells()},
+                  {"fluid_cells", fluid.global_fluid_cells()},
+                  {"ranks", fluid.communicator().ranks()},
                   {"wall_links", fluid.wall_links().size()},
                   {"tau0", fluid.collision().tau0}};
   return j;

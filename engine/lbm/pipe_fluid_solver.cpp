@@ -15,6 +15,13 @@ constexpr int kQ3 = L::kQ;
 
 int wrap_index(int i, int n) { return ((i % n) + n) % n; }
 
+// The directions with c_x = +1 (as many as with c_x = -1): five in D3Q19.
+constexpr std::size_t crossing_directions() {
+  std::size_t count = 0;
+  for (int i = 0; i < kQ3; ++i) count += L::kC[i][0] > 0 ? 1 : 0;
+  return count;
+}
+
 PipeCrossSection cross_section_for(const PipeLatticeParameters& p) {
   if (p.boundary == CrossSectionBoundary::kRoundPipe) return round_pipe_cross_section(p.diameter);
   PipeCrossSection box;
@@ -26,12 +33,17 @@ PipeCrossSection cross_section_for(const PipeLatticeParameters& p) {
 
 // The sources of one row: row_k[i] is the start of the row population i is
 // pulled from and shift_k[i] its x offset; s_k = row_k + shift_k is unit
-// stride for every interior column (1 <= x <= nx - 2), the seams wrap.
+// stride for every interior column (1 <= x <= nx - 2); at the seams a source
+// beyond the slab is the ghost value below_k[i] (x = -1) or above_k[i] (x = nx).
 struct RowPointers {
   const double* row1[kQ3];
   const double* row2[kQ3];
   const double* s1[kQ3];
   const double* s2[kQ3];
+  const double* below1[kQ3];
+  const double* below2[kQ3];
+  const double* above1[kQ3];
+  const double* above2[kQ3];
   int shift1[kQ3], shift2[kQ3];
   double a[kQ3], b[kQ3];
   double* dst[kQ3];
@@ -44,9 +56,19 @@ struct KernelInputs {
   bool conserve_mass;
 };
 
-struct Sums {
-  double mass = 0, mx = 0, my = 0, mz = 0, max_u2 = 0;
+// Per-plane sums of one layer of rows, each an array over the slab's columns
+// (the largest speed needs no order: a maximum is exact).
+constexpr int kSumsPerPlane = 4;
+// `row` is scratch of the same shape for one row's moments.
+struct PlaneSums {
+  double *mass, *mx, *my, *mz;
+  double* row;
 };
+
+inline double seam_source(const double* row, const double* below, const double* above, int x,
+                          int nx) {
+  return x < 0 ? *below : x >= nx ? *above : row[x];
+}
 
 // Streams one cell: f_i = a s1 + b s2; the mass correction moves the wall
 // links' gain against half-way bounce-back, sum (a - 1) s1 + b s2, out of the
@@ -86,8 +108,8 @@ inline double speed2(const LatticeCollided<L>& c) {
 }  // namespace
 
 PipeFluidSolver::PipeFluidSolver(const PipeLatticeParameters& lattice,
-                                 const CollisionParameters& collision)
-    : lattice_(lattice), collision_(collision), section_(cross_section_for(lattice)) {
+                                 const CollisionParameters& collision, SlabCommunicator& comm)
+    : lattice_(lattice), collision_(collision), section_(cross_section_for(lattice)), comm_(comm) {
   if (!(collision.tau0 > 0.5)) throw std::invalid_argument("PipeFluidSolver: tau0 must exceed 1/2");
   if (collision.smagorinsky_constant < 0)
     throw std::invalid_argument("PipeFluidSolver: the Smagorinsky constant must be >= 0");
@@ -103,19 +125,30 @@ PipeFluidSolver::PipeFluidSolver(const PipeLatticeParameters& lattice,
       fluid_[std::size_t(k) * n + j] =
           lattice.boundary == CrossSectionBoundary::kPeriodic || section_.is_fluid(j, k);
   if (lattice.boundary == CrossSectionBoundary::kRoundPipe) links_ = lbm::wall_links(section_);
-  current_ = PipeLattice(lattice.nx, n);
-  next_ = PipeLattice(lattice.nx, n);
+  slab_ = axis_slab(lattice.nx, comm.rank(), comm.ranks());
+  current_ = PipeLattice(slab_.planes, n);
+  next_ = PipeLattice(slab_.planes, n);
   plan_rows();
   // Solid cells keep rest equilibrium in both lattices; nothing reads them.
   for (PipeLattice* field : {&current_, &next_})
 #pragma GCC unroll 32
     for (int i = 0; i < kQ3; ++i) std::fill_n(field->direction(i), field->cells(), L::kWeight[i]);
+  const std::size_t plane = std::size_t(n) * n;
+  ghost_below_.assign(kQ3 * plane, 0.0);
+  ghost_above_.assign(kQ3 * plane, 0.0);
+  const std::size_t crossing = crossing_directions() * fluid_rows_.size();
+  halo_send_below_.assign(crossing, 0.0);
+  halo_send_above_.assign(crossing, 0.0);
+  halo_from_below_.assign(crossing, 0.0);
+  halo_from_above_.assign(crossing, 0.0);
+  exchange_halo();
 }
 
 void PipeFluidSolver::plan_rows() {
   const int n = section_.n;
   const bool periodic = lattice_.boundary == CrossSectionBoundary::kPeriodic;
   fluid_rows_.clear();
+  layer_begin_.clear();
   std::size_t next_link = 0;
   for (int k = 0; k < n; ++k) {
     for (int j = 0; j < n; ++j) {
@@ -149,10 +182,13 @@ void PipeFluidSolver::plan_rows() {
         plan.pulls[in] = pull;
         plan.has_wall_links = true;
       }
+      if (fluid_rows_.empty() || fluid_rows_.back().row / n != k)
+        layer_begin_.push_back(fluid_rows_.size());
       fluid_rows_.push_back(plan);
     }
   }
-  row_totals_.resize(fluid_rows_.size());
+  layer_begin_.push_back(fluid_rows_.size());
+  layer_sums_.assign((layer_begin_.size() - 1) * kSumsPerPlane * std::size_t(current_.nx()), 0.0);
 }
 
 void PipeFluidSolver::initialize_equilibrium(std::span<const double> rho, std::span<const double> ux,
@@ -170,30 +206,35 @@ void PipeFluidSolver::initialize_equilibrium(std::span<const double> rho, std::s
         current_.direction(i)[c] = lattice_equilibrium<L>(i, rho[c], {ux[c], uy[c], uz[c]});
     }
   }
+  exchange_halo();
 }
 
 namespace {
 
-// One row: the seam columns (every column when nx < 3) wrap along the axis;
-// the interior is one SIMD loop over unit-stride sources, as the 2D kernel's.
+// One row: the seam columns (every column when nx < 3) read the ghost planes
+// beyond the slab; the interior is one loop over unit-stride sources. Each
+// column's moments are added to its plane's sums; returns the row's largest u^2.
 template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallRow>
-Sums stream_collide_row(const KernelInputs k, const RowPointers& p, int nx) {
-  Sums s;
+double stream_collide_row(const KernelInputs k, const RowPointers& p, int nx,
+                          const PlaneSums& sums) {
+  double seam_max_u2 = 0;
+  const auto add = [&sums, &seam_max_u2](int x, const LatticeCollided<L>& c) {
+    sums.mass[x] += c.rho;
+    sums.mx[x] += c.rho * c.u[0];
+    sums.my[x] += c.rho * c.u[1];
+    sums.mz[x] += c.rho * c.u[2];
+    seam_max_u2 = std::max(seam_max_u2, speed2(c));
+  };
   for (int x : {0, nx - 1}) {
     double v1[kQ3], v2[kQ3], f[kQ3];
 #pragma GCC unroll 32
     for (int i = 0; i < kQ3; ++i) {
-      v1[i] = p.row1[i][wrap_index(x + p.shift1[i], nx)];
-      v2[i] = p.row2[i][wrap_index(x + p.shift2[i], nx)];
+      v1[i] = seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx);
+      v2[i] = seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx);
     }
     stream_cell<kWallRow>(f, v1, v2, p, k.conserve_mass);
-    const LatticeCollided<L> c = collide_and_store<kOp, kLes, kForce>(f, p.dst, x, k);
-    s.mass += c.rho;
-    s.mx += c.rho * c.u[0];
-    s.my += c.rho * c.u[1];
-    s.mz += c.rho * c.u[2];
-    s.max_u2 = std::max(s.max_u2, speed2(c));
-    if (nx == 1) return s;
+    add(x, collide_and_store<kOp, kLes, kForce>(f, p.dst, x, k));
+    if (nx == 1) return seam_max_u2;
   }
   // Local copies: the stores through dst must not make the compiler reload them.
   const double* s1[kQ3];
@@ -207,8 +248,20 @@ Sums stream_collide_row(const KernelInputs k, const RowPointers& p, int nx) {
     a[i] = p.a[i];
     b[i] = p.b[i];
   }
-  double mass = 0, mx = 0, my = 0, mz = 0, max_u2 = 0;
-#pragma omp simd reduction(+ : mass, mx, my, mz) reduction(max : max_u2)
+  double* const mass = sums.mass;
+  double* const mx = sums.mx;
+  double* const my = sums.my;
+  double* const mz = sums.mz;
+  // The loop only stores each column's moments, added to the plane sums after
+  // it. Measured (pipe D = 48, 1 thread, CPU-time MLUPS): adding them in the
+  // loop itself, or forcing it to SIMD (omp simd) with per-plane sums, made
+  // the kernel some 30% slower than the one with register reductions it
+  // replaced; this is within 7% of that.
+  double* const row_mass = sums.row;
+  double* const row_mx = row_mass + nx;
+  double* const row_my = row_mx + nx;
+  double* const row_mz = row_my + nx;
+  double max_u2 = seam_max_u2;
   for (int x = 1; x < nx - 1; ++x) {
     double f[kQ3];
     if constexpr (kWallRow) {
@@ -225,33 +278,35 @@ Sums stream_collide_row(const KernelInputs k, const RowPointers& p, int nx) {
       for (int i = 0; i < kQ3; ++i) f[i] = s1[i][x];
     }
     const LatticeCollided<L> c = collide_and_store<kOp, kLes, kForce>(f, dst, x, k);
-    mass += c.rho;
-    mx += c.rho * c.u[0];
-    my += c.rho * c.u[1];
-    mz += c.rho * c.u[2];
+    row_mass[x] = c.rho;
+    row_mx[x] = c.rho * c.u[0];
+    row_my[x] = c.rho * c.u[1];
+    row_mz[x] = c.rho * c.u[2];
     max_u2 = std::max(max_u2, speed2(c));
   }
-  s.mass += mass;
-  s.mx += mx;
-  s.my += my;
-  s.mz += mz;
-  s.max_u2 = std::max(s.max_u2, max_u2);
-  return s;
+  for (int x = 1; x < nx - 1; ++x) {
+    mass[x] += row_mass[x];
+    mx[x] += row_mx[x];
+    my[x] += row_my[x];
+    mz[x] += row_mz[x];
+  }
+  return max_u2;
 }
 
 template <CollisionOperator kOp, bool kLes, bool kForce>
-Sums dispatch_row(const KernelInputs& k, const RowPointers& p, int nx, bool wall_row) {
-  return wall_row ? stream_collide_row<kOp, kLes, kForce, true>(k, p, nx)
-                  : stream_collide_row<kOp, kLes, kForce, false>(k, p, nx);
+double dispatch_row(const KernelInputs& k, const RowPointers& p, int nx, bool wall_row,
+                    const PlaneSums& sums) {
+  return wall_row ? stream_collide_row<kOp, kLes, kForce, true>(k, p, nx, sums)
+                  : stream_collide_row<kOp, kLes, kForce, false>(k, p, nx, sums);
 }
 
 template <CollisionOperator kOp>
-Sums dispatch_les_force(const KernelInputs& k, const RowPointers& p, int nx, bool wall_row,
-                        bool les, bool force) {
-  if (les) return force ? dispatch_row<kOp, true, true>(k, p, nx, wall_row)
-                        : dispatch_row<kOp, true, false>(k, p, nx, wall_row);
-  return force ? dispatch_row<kOp, false, true>(k, p, nx, wall_row)
-               : dispatch_row<kOp, false, false>(k, p, nx, wall_row);
+double dispatch_les_force(const KernelInputs& k, const RowPointers& p, int nx, bool wall_row,
+                        bool les, bool force, const PlaneSums& sums) {
+  if (les) return force ? dispatch_row<kOp, true, true>(k, p, nx, wall_row, sums)
+                        : dispatch_row<kOp, true, false>(k, p, nx, wall_row, sums);
+  return force ? dispatch_row<kOp, false, true>(k, p, nx, wall_row, sums)
+               : dispatch_row<kOp, false, false>(k, p, nx, wall_row, sums);
 }
 
 }  // namespace
@@ -263,40 +318,105 @@ PipeStepTotals PipeFluidSolver::step() {
   const bool les = cs != 0.0;
   const bool force = accel_[0] != 0.0 || accel_[1] != 0.0 || accel_[2] != 0.0;
   const int nx = current_.nx();
-  const long rows = static_cast<long>(fluid_rows_.size());
-#pragma omp parallel for schedule(static)
-  for (long r = 0; r < rows; ++r) {
-    const RowPlan& plan = fluid_rows_[r];
-    RowPointers p;
+  const std::size_t plane = std::size_t(section_.n) * section_.n;
+  const long layers = static_cast<long>(layer_begin_.size()) - 1;
+  double max_u2 = 0;
+#pragma omp parallel reduction(max : max_u2)
+  {
+  // Each thread's own row scratch.
+  std::vector<double> row(std::size_t(kSumsPerPlane) * nx);
+  // Layers differ in length across the circle; dynamic scheduling cannot change
+  // the sums, each layer's rows are added in order.
+#pragma omp for schedule(dynamic)
+  for (long l = 0; l < layers; ++l) {
+    double* sums = layer_sums_.data() + std::size_t(l) * kSumsPerPlane * nx;
+    std::fill_n(sums, kSumsPerPlane * nx, 0.0);
+    const PlaneSums plane_sums{sums, sums + nx, sums + 2 * nx, sums + 3 * nx, row.data()};
+    for (std::size_t r = layer_begin_[l]; r < layer_begin_[l + 1]; ++r) {
+      const RowPlan& plan = fluid_rows_[r];
+      RowPointers p;
 #pragma GCC unroll 32
-    for (int i = 0; i < kQ3; ++i) {
-      const Pull& pull = plan.pulls[i];
-      p.row1[i] = current_.direction(pull.dir1) + std::ptrdiff_t(pull.row1) * nx;
-      p.row2[i] = current_.direction(pull.dir2) + std::ptrdiff_t(pull.row2) * nx;
-      p.shift1[i] = pull.shift1;
-      p.shift2[i] = pull.shift2;
-      p.s1[i] = p.row1[i] + pull.shift1;
-      p.s2[i] = p.row2[i] + pull.shift2;
-      p.a[i] = pull.a;
-      p.b[i] = pull.b;
-      p.dst[i] = next_.direction(i) + std::ptrdiff_t(plan.row) * nx;
+      for (int i = 0; i < kQ3; ++i) {
+        const Pull& pull = plan.pulls[i];
+        p.row1[i] = current_.direction(pull.dir1) + std::ptrdiff_t(pull.row1) * nx;
+        p.row2[i] = current_.direction(pull.dir2) + std::ptrdiff_t(pull.row2) * nx;
+        p.below1[i] = ghost_below_.data() + pull.dir1 * plane + pull.row1;
+        p.below2[i] = ghost_below_.data() + pull.dir2 * plane + pull.row2;
+        p.above1[i] = ghost_above_.data() + pull.dir1 * plane + pull.row1;
+        p.above2[i] = ghost_above_.data() + pull.dir2 * plane + pull.row2;
+        p.shift1[i] = pull.shift1;
+        p.shift2[i] = pull.shift2;
+        p.s1[i] = p.row1[i] + pull.shift1;
+        p.s2[i] = p.row2[i] + pull.shift2;
+        p.a[i] = pull.a;
+        p.b[i] = pull.b;
+        p.dst[i] = next_.direction(i) + std::ptrdiff_t(plan.row) * nx;
+      }
+      const double row_max_u2 =
+          collision_.op == CollisionOperator::kRegularized
+              ? dispatch_les_force<CollisionOperator::kRegularized>(k, p, nx, plan.has_wall_links,
+                                                                    les, force, plane_sums)
+              : dispatch_les_force<CollisionOperator::kBgk>(k, p, nx, plan.has_wall_links, les,
+                                                            force, plane_sums);
+      max_u2 = std::max(max_u2, row_max_u2);
     }
-    const Sums s = collision_.op == CollisionOperator::kRegularized
-                       ? dispatch_les_force<CollisionOperator::kRegularized>(
-                             k, p, nx, plan.has_wall_links, les, force)
-                       : dispatch_les_force<CollisionOperator::kBgk>(k, p, nx,
-                                                                     plan.has_wall_links, les, force);
-    row_totals_[r] = {s.mass, {s.mx, s.my, s.mz}, s.max_u2};
+  }
   }
   current_.raw().swap(next_.raw());
-  // Rows are reduced in order: the totals do not depend on the thread count.
-  PipeStepTotals total;
-  for (const PipeStepTotals& r : row_totals_) {
-    total.mass += r.mass;
-    for (int a = 0; a < 3; ++a) total.momentum[a] += r.momentum[a];
-    total.max_speed2 = std::max(total.max_speed2, r.max_speed2);
+  exchange_halo();
+  // Each plane's sums over the layers in order, then the planes in global order
+  // (axis_totals): the totals depend on neither the thread nor the rank count.
+  // The largest u^2 rides along as a fifth column of the first plane.
+  constexpr int kWidth = kSumsPerPlane + 1;
+  std::vector<double> planes(std::size_t(nx) * kWidth, 0.0);
+  for (long l = 0; l < layers; ++l) {
+    const double* sums = layer_sums_.data() + std::size_t(l) * kSumsPerPlane * nx;
+    for (int c = 0; c < kSumsPerPlane; ++c)
+      for (int x = 0; x < nx; ++x) planes[std::size_t(x) * kWidth + c] += sums[std::size_t(c) * nx + x];
   }
-  return total;
+  planes[kSumsPerPlane] = max_u2;
+  constexpr bool kMaximum[kWidth] = {false, false, false, false, true};
+  const std::vector<double> t = axis_totals(comm_, slab_, planes, kWidth, kMaximum);
+  return {t[0], {t[1], t[2], t[3]}, t[4]};
+}
+
+void PipeFluidSolver::exchange_halo() {
+  // Every pull of direction d reads column x - c_x(d) or x (plan_rows), so only
+  // the five directions with c_x = +1 leave a slab through its top plane and the
+  // five with c_x = -1 through its bottom one, of the fluid rows only: a fifth
+  // of the bytes of whole ghost planes.
+  const int nx = current_.nx();
+  const std::size_t plane = std::size_t(section_.n) * section_.n;
+  std::size_t up = 0, down = 0;
+  for (int i = 0; i < kQ3; ++i) {
+    if (L::kC[i][0] == 0) continue;
+    for (const RowPlan& r : fluid_rows_) {
+      const double* row = current_.direction(i) + std::size_t(r.row) * nx;
+      if (L::kC[i][0] > 0)
+        halo_send_above_[up++] = row[nx - 1];
+      else
+        halo_send_below_[down++] = row[0];
+    }
+  }
+  comm_.exchange_with_neighbours(halo_send_below_, halo_send_above_, halo_from_below_,
+                                 halo_from_above_);
+  up = down = 0;
+  for (int i = 0; i < kQ3; ++i) {
+    if (L::kC[i][0] == 0) continue;
+    for (const RowPlan& r : fluid_rows_) {
+      if (L::kC[i][0] > 0)
+        ghost_below_[i * plane + r.row] = halo_from_below_[up++];
+      else
+        ghost_above_[i * plane + r.row] = halo_from_above_[down++];
+    }
+  }
+}
+
+double PipeFluidSolver::source(int dir, int row, int x) const {
+  const std::size_t ghost = std::size_t(dir) * section_.n * section_.n + row;
+  if (x < 0) return ghost_below_[ghost];
+  if (x >= current_.nx()) return ghost_above_[ghost];
+  return current_.direction(dir)[std::size_t(row) * current_.nx() + x];
 }
 
 void PipeFluidSolver::compute_macroscopic(PipeMacroscopic& out) const {
@@ -317,10 +437,8 @@ void PipeFluidSolver::compute_macroscopic(PipeMacroscopic& out) const {
 #pragma GCC unroll 32
       for (int i = 0; i < kQ3; ++i) {
         const Pull& pull = plan.pulls[i];
-        const double v1 = current_.direction(pull.dir1)[std::size_t(pull.row1) * nx +
-                                                        wrap_index(x + pull.shift1, nx)];
-        const double v2 = current_.direction(pull.dir2)[std::size_t(pull.row2) * nx +
-                                                        wrap_index(x + pull.shift2, nx)];
+        const double v1 = source(pull.dir1, pull.row1, x + pull.shift1);
+        const double v2 = source(pull.dir2, pull.row2, x + pull.shift2);
         f[i] = pull.a * v1 + pull.b * v2;
         gain += (pull.a - 1.0) * v1 + pull.b * v2;
       }

@@ -2,7 +2,12 @@
 // periodic along the axis x, inside a round wall with interpolated bounce-back
 // (or a periodic box, for verification), advanced by a fused pull
 // stream-collide kernel with the lattice-generic operators of
-// lattice_collision.hpp (OpenMP over lattice rows along x).
+// lattice_collision.hpp (OpenMP over the cross-section's layers of rows along x).
+// The lattice may be one slab of x-planes of a pipe split over ranks
+// (engine/core/axis_slabs.hpp): the populations that stream across a cut
+// arrive in ghost planes, and every total is summed plane by plane in global
+// plane order, so that a run gives the same bits on any number of ranks and
+// threads.
 #pragma once
 
 #include <array>
@@ -10,6 +15,7 @@
 #include <span>
 #include <vector>
 
+#include "engine/core/axis_slabs.hpp"
 #include "engine/lbm/collision.hpp"
 #include "engine/lbm/d3q19.hpp"
 #include "engine/lbm/round_pipe_wall.hpp"
@@ -26,7 +32,7 @@ enum class CrossSectionBoundary { kRoundPipe, kPeriodic };
 enum class WallRule { kInterpolated, kStaircase };
 
 struct PipeLatticeParameters {
-  int nx = 4;  // cells along the axis
+  int nx = 4;  // cells along the whole axis (over all ranks)
   CrossSectionBoundary boundary = CrossSectionBoundary::kRoundPipe;
   double diameter = 16;  // kRoundPipe: the circle's diameter, lattice units
   int box_cells = 16;    // kPeriodic: cells along y and z
@@ -59,7 +65,7 @@ class PipeLattice {
   std::vector<double> data_;
 };
 
-// Sums over the fluid cells of one stream_collide(), reduced in a fixed order.
+// Sums over the fluid cells of one stream_collide() on all ranks, reduced in a fixed order.
 struct PipeStepTotals {
   double mass = 0;
   std::array<double, 3> momentum{};
@@ -74,12 +80,17 @@ struct PipeMacroscopic {
 
 class PipeFluidSolver {
  public:
-  PipeFluidSolver(const PipeLatticeParameters& lattice, const CollisionParameters& collision);
+  // This rank's slab of the lattice; `comm` must outlive the solver.
+  PipeFluidSolver(const PipeLatticeParameters& lattice, const CollisionParameters& collision,
+                  SlabCommunicator& comm = single_rank());
 
-  int nx() const { return current_.nx(); }
+  int nx() const { return current_.nx(); }  // this rank's planes
   int n() const { return current_.n(); }  // cells along y and z
-  std::size_t cells() const { return current_.cells(); }
+  const AxisSlab& slab() const { return slab_; }
+  SlabCommunicator& communicator() const { return comm_; }
+  std::size_t cells() const { return current_.cells(); }  // this rank's
   std::size_t fluid_cells() const { return fluid_rows_.size() * std::size_t(nx()); }
+  std::size_t global_fluid_cells() const { return fluid_rows_.size() * std::size_t(slab_.global_planes); }
   const PipeLatticeParameters& lattice() const { return lattice_; }
   const CollisionParameters& collision() const { return collision_; }
   const PipeCrossSection& cross_section() const { return section_; }
@@ -89,12 +100,17 @@ class PipeFluidSolver {
   void set_body_acceleration(const std::array<double, 3>& g) { accel_ = g; }
   const std::array<double, 3>& body_acceleration() const { return accel_; }
 
-  // f = f_eq(rho, u) in every cell; the spans are indexed as PipeLattice::index.
+  // f = f_eq(rho, u) in every cell of this rank; the spans are indexed as PipeLattice::index.
   void initialize_equilibrium(std::span<const double> rho, std::span<const double> ux,
                               std::span<const double> uy, std::span<const double> uz);
 
-  // Streams and collides the current field into the next one, then swaps.
+  // Streams and collides the current field into the next one, then swaps and
+  // exchanges the ghost planes (collective over the ranks).
   PipeStepTotals step();
+
+  // Fills the ghost planes from the neighbouring ranks' current populations;
+  // call it (on every rank) after writing current() directly.
+  void exchange_halo();
 
   // The state the next collision sees: streamed moments with Guo's half-force shift.
   void compute_macroscopic(PipeMacroscopic& out) const;
@@ -117,6 +133,8 @@ class PipeFluidSolver {
     std::array<Pull, D3Q19::kQ> pulls;
   };
   void plan_rows();
+  // Population `dir` of lattice row `row` at local column x, -1 and nx() being the ghost planes.
+  double source(int dir, int row, int x) const;
 
   PipeLatticeParameters lattice_;
   CollisionParameters collision_;
@@ -125,8 +143,17 @@ class PipeFluidSolver {
   std::vector<WallLink> links_;
   std::vector<RowPlan> fluid_rows_;
   std::array<double, 3> accel_{};
+  SlabCommunicator& comm_;
+  AxisSlab slab_;
   PipeLattice current_, next_;
-  std::vector<PipeStepTotals> row_totals_;
+  // The plane below the slab (x = -1) and the one above (x = nx()), index
+  // dir * n^2 + row; only the directions that stream across are filled.
+  std::vector<double> ghost_below_, ghost_above_;
+  std::vector<double> halo_send_below_, halo_send_above_, halo_from_below_, halo_from_above_;
+  // fluid_rows_[layer_begin_[l] .. layer_begin_[l + 1]) share one k: the unit of
+  // the OpenMP loop, each with its own per-plane sums (kSumsPerPlane x nx()).
+  std::vector<std::size_t> layer_begin_;
+  std::vector<double> layer_sums_;
 };
 
 }  // namespace pf::lbm

@@ -5,7 +5,8 @@ namespace pf::lbm {
 
 void axial_mid_plane(const PipeFluidSolver& solver, const PipeMacroscopic& fields,
                      MacroscopicFields& plane) {
-  const int nx = solver.nx(), n = solver.n(), rows = n - 2;
+  const int n = solver.n(), rows = n - 2;
+  const int nx = static_cast<int>(fields.rho.size() / (std::size_t(n) * n));
   const std::size_t cells = std::size_t(nx) * rows;
   plane.rho.assign(cells, 0.0);
   plane.ux.assign(cells, 0.0);
@@ -20,7 +21,7 @@ void axial_mid_plane(const PipeFluidSolver& solver, const PipeMacroscopic& field
     for (int k = k_low; k <= k_high; ++k) {
       if (!solver.is_fluid(j, k)) continue;
       for (int x = 0; x < nx; ++x) {
-        const std::size_t c = solver.current().index(x, j, k), p = std::size_t(r) * nx + x;
+        const std::size_t c = (std::size_t(k) * n + j) * nx + x, p = std::size_t(r) * nx + x;
         plane.rho[p] += fields.rho[c] / layers;
         plane.ux[p] += fields.ux[c] / layers;
         plane.uy[p] += fields.uy[c] / layers;

@@ -7,7 +7,8 @@
 
 namespace pf::lbm {
 
-// The plane z = axis of `fields` as nx x (n - 2) cells (index j * nx + x; row
+// The plane z = axis of `fields` (any number of x-planes of solver's cross-section,
+// index as PipeLattice::index: a slab's or the whole pipe's) as nx x (n - 2) cells (index j * nx + x; row
 // j is lattice row j + 1, so the rows span the circle's ceil(D) cells between
 // the solid layers): u_x, u_y (vertical) and rho. With n even the axis lies
 // between two layers of cells, and the plane is their mean over the fluid ones.

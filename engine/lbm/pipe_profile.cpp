@@ -30,13 +30,20 @@ void pipe_power_law_fields(const PowerLawProfile& profile, const PipeFluidSolver
     for (int j = 0; j < section.n; ++j) {
       if (!solver.is_fluid(j, k)) continue;
       const double u = pipe_power_law_velocity(profile, section.radius, section.radial_distance(j, k));
-      for (int x = 0; x < solver.nx(); ++x) {
-        const std::size_t c = solver.current().index(x, j, k);
-        fields.ux[c] = u;
+      // The noise is drawn along the whole axis and kept on this rank's slab:
+      // the same field for any number of ranks.
+      const AxisSlab& slab = solver.slab();
+      for (int global_x = 0; global_x < slab.global_planes; ++global_x) {
+        const int x = global_x - slab.first;
+        const bool mine = x >= 0 && x < slab.planes;
+        const std::size_t c = mine ? solver.current().index(x, j, k) : 0;
+        if (mine) fields.ux[c] = u;
         if (amplitude > 0) {
-          fields.ux[c] += noise(rng);
-          fields.uy[c] = noise(rng);
-          fields.uz[c] = noise(rng);
+          const double du = noise(rng), dv = noise(rng), dw = noise(rng);
+          if (!mine) continue;
+          fields.ux[c] += du;
+          fields.uy[c] = dv;
+          fields.uz[c] = dw;
         }
       }
     }

@@ -16,7 +16,7 @@ double pipe_power_law_bulk_ratio(double exponent);
 double pipe_power_law_velocity(const PowerLawProfile& profile, double radius, double r);
 
 // rho = 1 and the profile plus uniform noise of amplitude perturbation U_max on
-// u, v and w in every fluid cell of `solver` (zero in the solid), for
+// u, v and w in every fluid cell of `solver`'s slab (zero in the solid), for
 // PipeFluidSolver::initialize_equilibrium.
 void pipe_power_law_fields(const PowerLawProfile& profile, const PipeFluidSolver& solver,
                            PipeMacroscopic& fields);

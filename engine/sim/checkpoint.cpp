@@ -1,18 +1,10 @@
 // Checkpoint writing, verification and restore (see checkpoint.hpp for the layout).
 #include "engine/sim/checkpoint.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
-#include <bit>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
-#include <limits>
 #include <optional>
 #include <sstream>
 #include <type_traits>
@@ -21,23 +13,13 @@
 
 namespace pf::sim {
 
-// Values are stored as their in-memory bytes; the format is defined as little-endian.
-static_assert(std::endian::native == std::endian::little,
-              "checkpoint.cpp stores native bytes: add byte swapping for a big-endian host");
-static_assert(sizeof(double) == 8 && std::numeric_limits<double>::is_iec559);
-
 namespace {
 
-using Tag = std::array<char, 4>;
+using namespace checkpoint_io;
 constexpr Tag kMagic = {'P', 'F', 'C', 'K'};
-constexpr Tag kMetaTag = {'M', 'E', 'T', 'A'};
-constexpr Tag kApplicationTag = {'A', 'P', 'P', 'L'};
-constexpr Tag kFluidTag = {'F', 'L', 'U', 'I'};
-constexpr Tag kDriveTag = {'D', 'R', 'I', 'V'};
 constexpr Tag kParticlesTag = {'P', 'A', 'R', 'T'};
 constexpr Tag kSaltationTag = {'S', 'A', 'L', 'T'};
 constexpr Tag kStatisticsTag = {'S', 'T', 'A', 'T'};
-constexpr Tag kEndTag = {'E', 'N', 'D', ' '};
 
 // Bytes per stored element (the layout in checkpoint.hpp).
 constexpr std::size_t kDiskBytes = 4 + 17 * 8;
@@ -46,88 +28,7 @@ constexpr std::size_t kLoadBytes = 3 * 8;
 constexpr std::size_t kSaltationBytes = 4 + 1 + 4 + 2 * 8;
 constexpr std::size_t kFluidHeadBytes = 2 * 4 + 2 * 8 + 8;
 
-std::string tag_text(const Tag& tag) { return std::string(tag.data(), tag.size()); }
-
-std::string errno_text(int error) { return std::strerror(error); }
-
 // ---- writing -------------------------------------------------------------------------------
-
-// A section body under construction.
-class ByteBuffer {
- public:
-  template <typename T>
-  void put(const T& value) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    const char* p = reinterpret_cast<const char*>(&value);
-    bytes_.append(p, sizeof(T));
-  }
-  void put_vector(const Eigen::Vector2d& v) {
-    put(v.x());
-    put(v.y());
-  }
-  void put_string(std::string_view s) {
-    put(static_cast<std::uint64_t>(s.size()));
-    bytes_.append(s);
-  }
-  void put_doubles(const std::vector<double>& values) {
-    put(static_cast<std::uint64_t>(values.size()));
-    bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(double));
-  }
-  const std::string& bytes() const { return bytes_; }
-
- private:
-  std::string bytes_;
-};
-
-// A FILE* that hashes what it writes and turns every failure into a CheckpointError.
-class HashingWriter {
- public:
-  HashingWriter(const std::string& path, const std::string& tmp_path)
-      : path_(path), tmp_(tmp_path) {
-    file_ = std::fopen(tmp_.c_str(), "wb");
-    if (!file_) fail("cannot create", errno);
-  }
-  ~HashingWriter() {
-    if (file_) std::fclose(file_);
-  }
-  HashingWriter(const HashingWriter&) = delete;
-  HashingWriter& operator=(const HashingWriter&) = delete;
-
-  void write(const void* data, std::size_t size) {
-    if (size == 0) return;
-    hash_ = fnv1a_64(std::string_view(static_cast<const char*>(data), size), hash_);
-    errno = 0;
-    if (std::fwrite(data, 1, size, file_) != size) fail("cannot write", errno ? errno : EIO);
-  }
-  void section(const Tag& tag, const std::string& head, const void* tail = nullptr,
-               std::size_t tail_bytes = 0) {
-    write(tag.data(), tag.size());
-    const std::uint64_t length = head.size() + tail_bytes;
-    write(&length, sizeof length);
-    write(head.data(), head.size());
-    write(tail, tail_bytes);
-  }
-  std::uint64_t hash() const { return hash_; }
-
-  // fflush + fsync + fclose, each checked: a full disk often shows only here.
-  void close() {
-    if (std::fflush(file_) != 0) fail("cannot write", errno);
-    if (::fsync(::fileno(file_)) != 0) fail("cannot sync", errno);
-    std::FILE* file = std::exchange(file_, nullptr);
-    if (std::fclose(file) != 0) fail("cannot close", errno);
-  }
-
-  [[noreturn]] void fail(const char* what, int error) const {
-    throw CheckpointError("cannot write checkpoint " + path_ + ": " + what + " " + tmp_ + ": " +
-                          errno_text(error));
-  }
-
- private:
-  std::string path_;
-  std::string tmp_;
-  std::FILE* file_ = nullptr;
-  std::uint64_t hash_ = fnv1a_64({});
-};
 
 std::string meta_section(const CheckpointMeta& meta, const Simulation& simulation) {
   ByteBuffer b;
@@ -205,10 +106,6 @@ std::string statistics_section(const Simulation& simulation) {
 }
 
 void write_all(HashingWriter& out, const Simulation& simulation, const CheckpointMeta& meta) {
-  out.write(kMagic.data(), kMagic.size());
-  const std::uint32_t version = kCheckpointFormatVersion;
-  out.write(&version, sizeof version);
-
   out.section(kMetaTag, meta_section(meta, simulation));
   out.section(kApplicationTag, meta.application);
 
@@ -236,150 +133,9 @@ void write_all(HashingWriter& out, const Simulation& simulation, const Checkpoin
   if (simulation.has_particles()) out.section(kParticlesTag, particles_section(simulation));
   out.section(kSaltationTag, saltation_section(simulation));
   out.section(kStatisticsTag, statistics_section(simulation));
-
-  ByteBuffer end;
-  end.put(out.hash());
-  out.section(kEndTag, end.bytes());
-}
-
-std::string folder_of(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
 }
 
 // ---- reading -------------------------------------------------------------------------------
-
-// Bounds-checked reads from one section's bytes.
-class Cursor {
- public:
-  Cursor(std::string_view bytes, std::string context)
-      : bytes_(bytes), context_(std::move(context)) {}
-
-  template <typename T>
-  T get() {
-    static_assert(std::is_trivially_copyable_v<T>);
-    need(sizeof(T));
-    T value;
-    std::memcpy(&value, bytes_.data() + offset_, sizeof(T));
-    offset_ += sizeof(T);
-    return value;
-  }
-  Eigen::Vector2d get_vector() {
-    const double x = get<double>();
-    const double y = get<double>();
-    return {x, y};
-  }
-  // A u64 element count, checked against the bytes left so that a corrupt count cannot ask
-  // for a huge allocation.
-  std::size_t get_count(std::size_t element_bytes) {
-    const std::uint64_t n = get<std::uint64_t>();
-    if (n > (bytes_.size() - offset_) / element_bytes)
-      corrupt("a count of " + std::to_string(n) + " overruns the section");
-    return static_cast<std::size_t>(n);
-  }
-  std::string get_string() {
-    const std::size_t n = get_count(1);
-    std::string s(bytes_.substr(offset_, n));
-    offset_ += n;
-    return s;
-  }
-  std::vector<double> get_doubles() {
-    std::vector<double> values(get_count(sizeof(double)));
-    if (!values.empty())  // memcpy's pointers must not be null, even for 0 bytes
-      std::memcpy(values.data(), bytes_.data() + offset_, values.size() * sizeof(double));
-    offset_ += values.size() * sizeof(double);
-    return values;
-  }
-  void expect_end() const {
-    if (offset_ != bytes_.size())
-      corrupt(std::to_string(bytes_.size() - offset_) + " unexpected bytes at its end");
-  }
-  [[noreturn]] void corrupt(const std::string& why) const {
-    throw CheckpointError(context_ + " is corrupt: " + why);
-  }
-
- private:
-  void need(std::size_t n) const {
-    if (n > bytes_.size() - offset_) corrupt("it ends early");
-  }
-  std::string_view bytes_;
-  std::string context_;
-  std::size_t offset_ = 0;
-};
-
-// The file, read once from the front, hashing every byte; each read is checked against the
-// file size first.
-class HashingReader {
- public:
-  explicit HashingReader(const std::string& path) : path_(path) {
-    file_ = std::fopen(path.c_str(), "rb");
-    if (!file_) throw CheckpointError("cannot open checkpoint " + path + ": " + errno_text(errno));
-    struct stat info {};
-    if (::fstat(::fileno(file_), &info) != 0) {
-      const int error = errno;
-      std::fclose(file_);
-      throw CheckpointError("cannot read checkpoint " + path + ": " + errno_text(error));
-    }
-    if (!S_ISREG(info.st_mode)) {
-      std::fclose(file_);
-      throw CheckpointError("checkpoint " + path + " is not a regular file");
-    }
-    size_ = static_cast<std::uint64_t>(info.st_size);
-  }
-  ~HashingReader() { std::fclose(file_); }
-  HashingReader(const HashingReader&) = delete;
-  HashingReader& operator=(const HashingReader&) = delete;
-
-  const std::string& path() const { return path_; }
-  std::uint64_t remaining() const { return size_ - offset_; }
-  std::uint64_t hash() const { return hash_; }
-
-  void read(void* data, std::size_t size, const std::string& what) {
-    if (size > remaining()) truncated(what);
-    errno = 0;
-    if (std::fread(data, 1, size, file_) != size) {
-      if (std::ferror(file_))
-        throw CheckpointError("cannot read checkpoint " + path_ + ": " +
-                              errno_text(errno ? errno : EIO));
-      truncated(what);
-    }
-    hash_ = fnv1a_64(std::string_view(static_cast<const char*>(data), size), hash_);
-    offset_ += size;
-  }
-  template <typename T>
-  T get(const std::string& what) {
-    T value;
-    read(&value, sizeof value, what);
-    return value;
-  }
-  std::string read_string(std::size_t size, const std::string& what) {
-    std::string s(size, '\0');
-    read(s.data(), size, what);
-    return s;
-  }
-  // Hashes and drops size bytes in chunks (for sections a meta read does not need).
-  void skip(std::uint64_t size, const std::string& what) {
-    std::array<char, 1 << 16> chunk;
-    while (size > 0) {
-      const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(size, chunk.size()));
-      read(chunk.data(), n, what);
-      size -= n;
-    }
-  }
-
-  [[noreturn]] void truncated(const std::string& what) const {
-    throw CheckpointError("checkpoint " + path_ + " is truncated (" + std::to_string(size_) +
-                          " bytes; it ends inside " + what + ")");
-  }
-
- private:
-  std::string path_;
-  std::FILE* file_ = nullptr;
-  std::uint64_t size_ = 0;
-  std::uint64_t offset_ = 0;
-  std::uint64_t hash_ = fnv1a_64({});
-};
 
 struct ParsedCheckpoint {
   CheckpointMeta meta;
@@ -482,64 +238,21 @@ void parse_fluid(HashingReader& in, std::uint64_t length, ParsedCheckpoint& out)
 ParsedCheckpoint parse_checkpoint(const std::string& path, bool meta_only) {
   HashingReader in(path);
   ParsedCheckpoint out;
-  Tag magic{};
-  in.read(magic.data(), magic.size(), "the header");
-  if (magic != kMagic) {
-    throw CheckpointError("checkpoint " + path +
-                          " is not a pipeflow checkpoint (it does not start with \"PFCK\")");
-  }
-  const auto version = in.get<std::uint32_t>("the header");
-  out.meta.format_version = version;
-  if (version != kCheckpointFormatVersion) {
-    throw CheckpointError("checkpoint " + path + " has format version " + std::to_string(version) +
-                          ", this pipeflow reads version " +
-                          std::to_string(kCheckpointFormatVersion));
-  }
-
-  std::vector<Tag> seen;
-  while (true) {
-    const std::uint64_t hash_before_tag = in.hash();
-    Tag tag{};
-    in.read(tag.data(), tag.size(), "a section header (the END checksum is missing)");
+  out.meta.format_version = kCheckpointFormatVersion;
+  const auto read_section = [&](const Tag& tag, std::uint64_t length, HashingReader&) {
     const std::string name = "section " + tag_text(tag);
-    const auto length = in.get<std::uint64_t>(name);
-    if (length > in.remaining()) in.truncated(name);
     const std::string context = "checkpoint " + path + " " + name;
-    for (const Tag& t : seen) {
-      if (t == tag) throw CheckpointError(context + " is corrupt: the section repeats");
-    }
-    seen.push_back(tag);
-
-    if (tag == kEndTag) {
-      if (length != sizeof(std::uint64_t))
-        throw CheckpointError(context + " is corrupt: a checksum of " + std::to_string(length) +
-                              " bytes");
-      const auto stored = in.get<std::uint64_t>(name);
-      if (stored != hash_before_tag) {
-        throw CheckpointError("checkpoint " + path + " is corrupt: checksum " + hash_hex(stored) +
-                              " stored, " + hash_hex(hash_before_tag) + " computed");
-      }
-      if (in.remaining() != 0) {
-        throw CheckpointError("checkpoint " + path + " is corrupt: " +
-                              std::to_string(in.remaining()) + " bytes after the checksum");
-      }
-      break;
-    }
     if (tag == kFluidTag && !meta_only) {
       parse_fluid(in, length, out);
-      continue;
+      return;
     }
-    const bool wanted = tag == kMetaTag || tag == kApplicationTag || !meta_only;
-    if (!wanted) {
-      in.skip(length, name);
-      continue;
-    }
-    const std::string bytes = in.read_string(static_cast<std::size_t>(length), name);
+    const std::optional<std::string> bytes = section_bytes(in, tag, length, meta_only);
+    if (!bytes) return;
     if (tag == kApplicationTag) {
-      out.meta.application = bytes;
-      continue;
+      out.meta.application = *bytes;
+      return;
     }
-    Cursor c(bytes, context);
+    Cursor c(*bytes, context);
     if (tag == kMetaTag) {
       parse_meta(c, out.meta);
     } else if (tag == kDriveTag) {
@@ -558,23 +271,15 @@ ParsedCheckpoint parse_checkpoint(const std::string& path, bool meta_only) {
       c.corrupt("unknown section");
     }
     c.expect_end();
-  }
+  };
+  const std::vector<Tag> seen =
+      read_checkpoint_sections(in, kMagic, kCheckpointFormatVersion, read_section);
 
   // Every section this version writes must be there (PART only with particles).
-  const auto has = [&seen](const Tag& tag) {
-    for (const Tag& t : seen) {
-      if (t == tag) return true;
-    }
-    return false;
-  };
   std::vector<Tag> required = {kMetaTag,  kApplicationTag, kFluidTag,
                                kDriveTag, kSaltationTag,   kStatisticsTag};
   if (out.meta.particle_count > 0) required.push_back(kParticlesTag);
-  for (const Tag& tag : required) {
-    if (!has(tag))
-      throw CheckpointError("checkpoint " + path + " is corrupt: section " + tag_text(tag) +
-                            " is missing");
-  }
+  require_sections(path, seen, required);
   if (meta_only) return out;
 
   const auto inconsistent = [&path](const std::string& why) {
@@ -632,51 +337,10 @@ std::optional<std::string> restored_disk_problem(const SimulationState& state,
 
 }  // namespace
 
-std::uint64_t fnv1a_64(std::string_view bytes, std::uint64_t hash) {
-  constexpr std::uint64_t kPrime = 0x100000001b3ULL;
-  for (const char c : bytes) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= kPrime;
-  }
-  return hash;
-}
-
-std::string hash_hex(std::uint64_t hash) {
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
-  return text;
-}
-
 void write_checkpoint(const std::string& path, const Simulation& simulation,
                       const CheckpointMeta& meta) {
-  const std::string tmp = path + ".tmp";
-  try {
-    HashingWriter out(path, tmp);
-    write_all(out, simulation, meta);
-    out.close();
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-      throw CheckpointError("cannot write checkpoint " + path + ": cannot rename " + tmp +
-                            " to it: " + errno_text(errno));
-    }
-  } catch (const CheckpointError&) {
-    std::remove(tmp.c_str());  // never leave a partial file; the old checkpoint is untouched
-    throw;
-  }
-  // The rename is durable only once the folder is synced. EINVAL: the file system cannot sync
-  // a folder (nothing more to do).
-  const std::string folder = folder_of(path);
-  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd < 0) {
-    throw CheckpointError("checkpoint " + path + " written, but its folder " + folder +
-                          " cannot be opened to sync it: " + errno_text(errno));
-  }
-  const int synced = ::fsync(fd);
-  const int error = errno;
-  ::close(fd);
-  if (synced != 0 && error != EINVAL) {
-    throw CheckpointError("checkpoint " + path + " written, but its folder " + folder +
-                          " cannot be synced: " + errno_text(error));
-  }
+  write_checkpoint_file(path, kMagic, kCheckpointFormatVersion,
+                        [&](HashingWriter& out) { write_all(out, simulation, meta); });
 }
 
 CheckpointMeta read_checkpoint_meta(const std::string& path) {

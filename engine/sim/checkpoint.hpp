@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "engine/sim/checkpoint_container.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace pf::sim {
@@ -32,7 +33,8 @@ namespace pf::sim {
 //             u64 n | n x load (f64 fx, fy, torque)
 //     "SALT"  u64 n | n x record (i32 id, u8 saltated, i32 order, f64 first time, f64 max lift)
 //     "STAT"  4 x (u64 n | n x f64): sum_vx, last_vx, times, swarm_vx
-//     "END "  length 8: u64 FNV-1a 64 of every byte before this section's tag; nothing after.
+//     "END "  length 8: u64 FNV-1a 64 of every byte before this section's tag; nothing after
+//   (the container of checkpoint_container.hpp, shared with the 3D pipe's).
 //   str = u64 length | bytes.
 inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
 
@@ -50,17 +52,6 @@ struct CheckpointMeta {
   int ny = 0;
   std::size_t particle_count = 0;
 };
-
-// Every refusal and every I/O failure of this file; what() names the file and the reason.
-class CheckpointError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// FNV-1a 64 (Fowler-Noll-Vo), the checksum of the format; also a convenient scene hash.
-std::uint64_t fnv1a_64(std::string_view bytes, std::uint64_t hash = 0xcbf29ce484222325ULL);
-// 16 lower-case hex digits.
-std::string hash_hex(std::uint64_t hash);
 
 // Writes path + ".tmp", flushes and fsyncs it, renames it over path and fsyncs the folder: a
 // crash at any moment leaves either the previous checkpoint or the new one. Only scene_hash and

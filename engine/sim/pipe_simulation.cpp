@@ -3,6 +3,9 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "engine/lbm/numerical_blowup.hpp"
 #include "engine/lbm/pipe_profile.hpp"
@@ -43,10 +46,10 @@ PipeLatticeSize pipe_lattice_size(const SimulationConfig& config) {
   return s;
 }
 
-PipeSimulation::PipeSimulation(const SimulationConfig& config)
+PipeSimulation::PipeSimulation(const SimulationConfig& config, SlabCommunicator& comm)
     : config_(config),
       units_(pipe_units(config)),
-      fluid_(pipe_lattice(config), collision_parameters(config, units_)),
+      fluid_(pipe_lattice(config), collision_parameters(config, units_), comm),
       drive_(drive_parameters(config.drive, units_)) {
   const InitialFlowConfig& init = config.initial_flow;
   lbm::PowerLawProfile profile;
@@ -57,9 +60,12 @@ PipeSimulation::PipeSimulation(const SimulationConfig& config)
       initial_centreline_velocity(init, units_, lbm::pipe_power_law_bulk_ratio(init.exponent));
   lbm::pipe_power_law_fields(profile, fluid_, macroscopic_);
   fluid_.initialize_equilibrium(macroscopic_.rho, macroscopic_.ux, macroscopic_.uy, macroscopic_.uz);
-  double sum_ux = 0;
-  for (double u : macroscopic_.ux) sum_ux += u;  // solid cells hold 0
-  last_bulk_velocity_ = sum_ux / static_cast<double>(fluid_.fluid_cells());
+  std::vector<double> planes(fluid_.nx(), 0.0);
+  const std::size_t nx = static_cast<std::size_t>(fluid_.nx());
+  for (std::size_t c = 0; c < macroscopic_.ux.size(); ++c) planes[c % nx] += macroscopic_.ux[c];
+  constexpr bool kSum[1] = {false};
+  const double sum_ux = axis_totals(comm, fluid_.slab(), planes, 1, kSum)[0];
+  last_bulk_velocity_ = sum_ux / static_cast<double>(fluid_.global_fluid_cells());
 }
 
 void PipeSimulation::step() {
@@ -77,7 +83,7 @@ void PipeSimulation::step() {
 void PipeSimulation::check_fluid(const lbm::PipeStepTotals& totals) const {
   const lbm::FluidStepTotals as_2d{totals.mass, totals.momentum[0],
                                    totals.momentum[1] + totals.momentum[2], totals.max_speed2};
-  const double cells = static_cast<double>(fluid_.fluid_cells());
+  const double cells = static_cast<double>(fluid_.global_fluid_cells());
   if (lbm::totals_are_sane(as_2d, cells, config_.sane_range)) return;
   std::ostringstream msg;
   msg << "numerical blow-up at step " << step_count_ + 1 << " (t = " << time_s()
@@ -91,6 +97,22 @@ void PipeSimulation::check_fluid(const lbm::PipeStepTotals& totals) const {
   throw lbm::NumericalBlowup(msg.str(), step_count_ + 1, -1, -1);
 }
 
+void PipeSimulation::restore_state(PipeSimulationState state) {
+  std::vector<double>& populations = fluid_.current().raw();
+  if (state.populations.size() != populations.size())
+    throw std::invalid_argument("restore_state: " + std::to_string(state.populations.size()) +
+                                " populations for a slab that holds " +
+                                std::to_string(populations.size()));
+  populations = std::move(state.populations);
+  fluid_.exchange_halo();
+  fluid_.set_body_acceleration(state.body_acceleration);
+  drive_.restore(state.drive_integral, state.drive_acceleration);
+  last_bulk_velocity_ = state.last_bulk_velocity;
+  step_count_ = state.step_count;
+  macroscopic_step_ = -1;
+  whole_step_ = -1;
+}
+
 const lbm::PipeMacroscopic& PipeSimulation::macroscopic() {
   if (macroscopic_step_ == step_count_) return macroscopic_;
   ScopedPhase timed(timers_, Phase::kDiagnostics);
@@ -99,19 +121,43 @@ const lbm::PipeMacroscopic& PipeSimulation::macroscopic() {
   return macroscopic_;
 }
 
+const lbm::PipeMacroscopic& PipeSimulation::whole_macroscopic() {
+  const lbm::PipeMacroscopic& local = macroscopic();
+  SlabCommunicator& comm = fluid_.communicator();
+  if (comm.ranks() == 1) return local;
+  if (whole_step_ == step_count_) return whole_;
+  const std::size_t rows = std::size_t(fluid_.n()) * fluid_.n();
+  gather_rows_to_first(comm, fluid_.slab(), rows, local.rho, whole_.rho);
+  gather_rows_to_first(comm, fluid_.slab(), rows, local.ux, whole_.ux);
+  gather_rows_to_first(comm, fluid_.slab(), rows, local.uy, whole_.uy);
+  gather_rows_to_first(comm, fluid_.slab(), rows, local.uz, whole_.uz);
+  whole_step_ = step_count_;
+  return whole_;
+}
+
 FlowSample PipeSimulation::sample() {
   const lbm::PipeMacroscopic& m = macroscopic();
-  double sum_ux = 0, max_u2 = 0, energy = 0, mass = 0;
+  // Per plane over the cells in order, then the planes in global order
+  // (axis_totals): the same bits for any number of ranks. Solid cells hold 0.
+  constexpr int kWidth = 4;  // sum u_x, kinetic energy, mass, largest u^2
+  constexpr bool kMaximum[kWidth] = {false, false, false, true};
+  const std::size_t nx = static_cast<std::size_t>(fluid_.nx());
+  std::vector<double> planes(nx * kWidth, 0.0);
   for (std::size_t c = 0; c < m.rho.size(); ++c) {
     const double u2 = m.ux[c] * m.ux[c] + m.uy[c] * m.uy[c] + m.uz[c] * m.uz[c];
-    sum_ux += m.ux[c];
-    max_u2 = std::max(max_u2, u2);
-    energy += 0.5 * m.rho[c] * u2;
-    mass += m.rho[c];
+    double* plane = planes.data() + (c % nx) * kWidth;
+    plane[0] += m.ux[c];
+    plane[1] += 0.5 * m.rho[c] * u2;
+    plane[2] += m.rho[c];
+    plane[3] = std::max(plane[3], u2);
   }
+  const std::vector<double> t =
+      axis_totals(fluid_.communicator(), fluid_.slab(), planes, kWidth, kMaximum);
+  const double sum_ux = t[0], energy = t[1], mass = t[2], max_u2 = t[3];
   FlowSample s;
   s.time_s = time_s();
-  s.bulk_velocity_m_s = units_.velocity_to_si(sum_ux / static_cast<double>(fluid_.fluid_cells()));
+  s.bulk_velocity_m_s =
+      units_.velocity_to_si(sum_ux / static_cast<double>(fluid_.global_fluid_cells()));
   s.max_velocity_m_s = units_.velocity_to_si(std::sqrt(max_u2));
   s.kinetic_energy_J = units_.energy_to_si(energy);
   s.mass_kg = units_.mass_to_si(mass);

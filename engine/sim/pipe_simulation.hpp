@@ -4,7 +4,9 @@
 // the spheres come with the issue "The 3D pipe, part 2".
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <vector>
 
 #include "engine/core/units.hpp"
 #include "engine/lbm/body_force_drive.hpp"
@@ -32,9 +34,23 @@ PipeLatticeSize pipe_lattice_size(const SimulationConfig& config);
 // thickness (lattice.thickness_m, 2D only) is dx.
 UnitConverter pipe_units(const SimulationConfig& config);
 
+// What a 3D checkpoint restores (pipe_checkpoint.hpp): with it, stepping on is
+// bit-identical to the uninterrupted run.
+struct PipeSimulationState {
+  long step_count = 0;
+  std::vector<double> populations;  // this rank's slab, as PipeLattice::raw()
+  std::array<double, 3> body_acceleration{};
+  double drive_integral = 0;
+  double drive_acceleration = 0;
+  double last_bulk_velocity = 0;
+};
+
+// Over several ranks each holds one slab of x-planes (engine/core/axis_slabs.hpp)
+// and every call below that reduces or gathers is collective.
 class PipeSimulation {
  public:
-  explicit PipeSimulation(const SimulationConfig& config);
+  // `comm` must outlive the simulation.
+  explicit PipeSimulation(const SimulationConfig& config, SlabCommunicator& comm = single_rank());
 
   // One step: the pump's acceleration from the last bulk velocity, then the fused stream-collide.
   void step();
@@ -48,11 +64,17 @@ class PipeSimulation {
   const PhaseTimers& timers() const { return timers_; }
   double last_bulk_velocity() const { return last_bulk_velocity_; }
 
-  // Macroscopic fields in lattice units, computed once per step on demand.
+  // Collective (the ghost planes are refilled); throws std::invalid_argument
+  // for populations that do not fill this rank's slab.
+  void restore_state(PipeSimulationState state);
+
+  // This rank's macroscopic fields in lattice units, computed once per step on demand.
   const lbm::PipeMacroscopic& macroscopic();
+  // The whole pipe's fields on rank 0 (empty on the others); collective.
+  const lbm::PipeMacroscopic& whole_macroscopic();
   // Bulk velocity is the mean u_x over the fluid cells (the area mean of the
   // cross-section); the drive's wall shear is rho a D / 4 by the force balance
-  // on the pipe's fluid.
+  // on the pipe's fluid. The same on every rank; collective.
   FlowSample sample();
 
  private:
@@ -62,8 +84,8 @@ class PipeSimulation {
   UnitConverter units_;
   lbm::PipeFluidSolver fluid_;
   lbm::BodyForceDrive drive_;
-  lbm::PipeMacroscopic macroscopic_;
-  long macroscopic_step_ = -1;
+  lbm::PipeMacroscopic macroscopic_, whole_;
+  long macroscopic_step_ = -1, whole_step_ = -1;
   double last_bulk_velocity_ = 0;
   long step_count_ = 0;
   PhaseTimers timers_;

@@ -62,26 +62,11 @@ bool rows_are_complete(const std::string& csv_path, std::size_t columns) {
   return any && read_text(csv_path).back() == '\n';
 }
 
-// Starts pipeflow, sends SIGINT once it has written a few output rows, and returns its exit code.
+// Starts pipeflow and sends SIGINT once it has written a few particle rows
+// (header + 3 per output interval); returns its exit code.
 int run_and_interrupt(const std::string& scene, const std::string& out) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const std::string binary = pipeflow_binary();
-    execl(binary.c_str(), binary.c_str(), "run", scene.c_str(), "--out", out.c_str(), "--quiet",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Wait for a few particle rows (header + 3 per output interval), then stop it.
-  for (int k = 0; k < 600; ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    std::ifstream csv(out + "/particles.csv");
-    const auto lines = std::count(std::istreambuf_iterator<char>(csv), {}, '\n');
-    if (lines > 12) break;
-  }
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return testing::run_and_interrupt(pipeflow_binary(), {"run", scene, "--out", out, "--quiet"},
+                                    out + "/particles.csv", 12);
 }
 
 TEST(CliCheckpoint, SigintLeavesAPlayableRunThatResumeCompletesBitIdentically) {

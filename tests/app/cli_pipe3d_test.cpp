@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/app/cli_runner.hpp"
+#include "tests/app/small_pipe3d_scene.hpp"
 
 namespace pf::app {
 namespace {
@@ -16,17 +17,7 @@ namespace {
 using testing::read_text;
 using testing::run_pipeflow;
 using testing::write_temp_file;
-
-// 10 cells along the axis, 8 across (a 10 x 10 x 10 lattice with the solid layers).
-constexpr const char* kSmallPipe = R"(name: small-pipe3d
-geometry: pipe3d
-pipe: {length_m: 0.02, diameter_m: 0.016}
-lattice: {dx_m: 0.002, dt_s: 1.0e-4}
-initial_flow: {velocity_m_s: 0.5, velocity_is: bulk}
-drive: {mode: bulk_velocity, target_bulk_velocity_m_s: 0.5}
-run: {duration_s: 0.002, threads: 1}
-output: {interval_s: 0.0005, png_frames: false, video: false}
-)";
+using testing::kSmallPipe;
 
 TEST(CliPipe3d, RunWritesFlowCsvAndSummary) {
   const std::string scene = write_temp_file("small_pipe3d.yaml", kSmallPipe);
