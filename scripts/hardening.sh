@@ -48,9 +48,9 @@ run_asan() {
   stamp "configuring build-asan/ (preset asan: -fsanitize=address,undefined -O1 -g1)"
   cmake --preset asan >/dev/null
   # Only the quick test executables (and what they depend on: pipeflow, the SIGINT helper);
-  # the *_slow suites are not built, and ctest -L quick does not ask for them.
+  # the *_slow and *_long suites are not built, and ctest -L quick does not ask for them.
   mapfile -t targets < <(ninja -C build-asan -t targets all |
-    sed -n 's/^\(test_[A-Za-z0-9_]*\): phony$/\1/p' | grep -v '_slow$' | sort -u)
+    sed -n 's/^\(test_[A-Za-z0-9_]*\): phony$/\1/p' | grep -v -e '_slow$' -e '_long$' | sort -u)
   [ ${#targets[@]} -gt 0 ] || { echo "no test targets found in build-asan" >&2; exit 1; }
   stamp "building ${targets[*]}"
   cmake --build build-asan -j"$jobs" --target "${targets[@]}"

@@ -3,7 +3,7 @@
 # prompts), builds in ./build, then either runs the default scene or the whole
 # test suite. Safe to run again: it installs and rebuilds only what is missing.
 #   bash scripts/setup.sh run    # set up, build, run the default scene
-#   bash scripts/setup.sh test   # set up, build, run every test (ctest)
+#   bash scripts/setup.sh test   # set up, build, run the quick and slow tests (not the long label)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -49,6 +49,7 @@ case "$mode" in
     echo "== running the test suite"
     # Tests run side by side, one per core: one OpenMP thread each keeps them
     # from spinning against each other (results do not depend on the thread count).
-    OMP_NUM_THREADS=1 ctest --test-dir build --output-on-failure -j"$jobs"
+    # The "long" label (table-reproducing runs of many minutes) is left out: ctest -L long.
+    OMP_NUM_THREADS=1 ctest --test-dir build --output-on-failure -j"$jobs" -LE long
     ;;
 esac

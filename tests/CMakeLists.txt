@@ -1,7 +1,10 @@
 # Test executables mirror the source tree: one per folder under tests/.
 # pf_test_suite(NAME DIR LIBS...) globs DIR/*_test.cpp into one GoogleTest
-# binary labelled "quick", and DIR/*_slow_test.cpp into NAME_slow labelled
-# "slow" (run with `ctest -L slow`, skip with `ctest -LE slow`).
+# binary labelled "quick", DIR/*_slow_test.cpp into NAME_slow labelled "slow"
+# (run with `ctest -L slow`, skip with `ctest -LE slow`), and DIR/*_long_test.cpp
+# into NAME_long labelled "long": runs of many minutes that reproduce a table
+# (the 3D stability table), which `scripts/setup.sh test` and CI leave out
+# (`ctest -L long` runs them).
 function(pf_add_gtest name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${PF_TEST_LIBS} GTest::gtest_main)
@@ -15,10 +18,15 @@ function(pf_test_suite name dir)
   set(PF_TEST_LIBS ${ARGN})
   file(GLOB all_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   file(GLOB slow_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_slow_test.cpp)
+  file(GLOB long_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_long_test.cpp)
   set(quick_sources ${all_sources})
   if(slow_sources)
     list(REMOVE_ITEM quick_sources ${slow_sources})
     pf_add_gtest(${name}_slow slow ${slow_sources})
+  endif()
+  if(long_sources)
+    list(REMOVE_ITEM quick_sources ${long_sources})
+    pf_add_gtest(${name}_long long ${long_sources})
   endif()
   if(quick_sources)
     pf_add_gtest(${name} quick ${quick_sources})
