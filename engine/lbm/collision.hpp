@@ -131,8 +131,11 @@ struct CollidedCell {
 //   regularized: f_i = f_eq_i + (1 - omega) f_neq_i^(2) + (1 - omega/2) S_i
 //   BGK:         f_i = (1 - omega) f_i + omega f_eq_i + (1 - omega/2) S_i
 // with Guo's source S_i, in the Hermite form of the file comment.
+// row is taken by value: the kernel passes each cell's own (tau*, 1/tau*)
+// from its LES pass, and a reference to a loop-local would stop GCC from
+// vectorizing the loop.
 template <CollisionOperator kOp, bool kLes, bool kForce>
-inline CollidedCell collide_cell(double (&f)[kQ], const RowRelaxation& row, double les_coefficient,
+inline CollidedCell collide_cell(double (&f)[kQ], const RowRelaxation row, double les_coefficient,
                                  double accel_x, double accel_y) {
   const CellMoments m = cell_moments(f, kForce ? accel_x : 0.0, kForce ? accel_y : 0.0);
   double omega = row.omega0;

@@ -113,15 +113,39 @@ void record(CapturedCells& captured, std::size_t slot, const double (&streamed)[
   captured.tau()[slot] = c.tau;
 }
 
+// The LES's relaxation time of cells [x_begin, x_end) into tau[x - x_begin]
+// and omega[x - x_begin]: the same moments, stress and closed form that
+// collide_cell<kOp, true, ...> evaluates, as a loop of its own. Fused into the
+// collision, the chain rho -> Pi -> two square roots -> 1/tau* holds up
+// every population of the cell and the loop runs at the latency of that chain;
+// alone, the loop is short enough for the core to overlap many cells.
+template <bool kForce, bool kWallForce>
+void les_relaxation_pass(const RowSources rs, int x_begin, int x_end, const RowRelaxation row,
+                         const KernelInputs& k, const double* wall_ax, double* tau, double* omega) {
+#pragma omp simd
+  for (int x = x_begin; x < x_end; ++x) {
+    double f[kQ];
+    for (int i = 0; i < kQ; ++i) f[i] = rs.src[i][x];
+    const double cell_ax = kWallForce ? k.accel_x + wall_ax[x] : k.accel_x;
+    const bool forced = kForce || kWallForce;
+    const CellMoments m = cell_moments(f, forced ? cell_ax : 0.0, forced ? k.accel_y : 0.0);
+    const LesRelaxation les = smagorinsky_relaxation(row, k.les_coefficient, stress_neq(f, m), m.inv_rho);
+    tau[x - x_begin] = les.tau;
+    omega[x - x_begin] = les.omega;
+  }
+}
+
 // Columns [x_begin, x_end) of one row: a run of the interior (unit-stride
 // sources, row_sources) or one seam cell (cell_pointers), by the same code so
-// that every cell's arithmetic is compiled alike. With
-// kCapture the cells are captured slots first_slot, first_slot + 1, ...; with
-// kWallForce each cell adds its column's wall acceleration wall_ax[x].
+// that every cell's arithmetic is compiled alike. With kLes each cell relaxes
+// with its own (tau*, omega) from les_relaxation_pass, otherwise with the row's.
+// With kCapture the cells are captured slots first_slot, first_slot + 1, ...;
+// with kWallForce each cell adds its column's wall acceleration wall_ax[x].
 template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
-void collide_interior(const RowSources rs, int x_begin, int x_end, const RowRelaxation& row,
-                      const KernelInputs& k, const double* wall_ax, CapturedCells* captured,
-                      std::size_t first_slot, RowSums& sums) {
+void collide_span(const RowSources rs, int x_begin, int x_end, double row_tau, double row_omega,
+                  const double* cell_tau, const double* cell_omega, const KernelInputs& k,
+                  const double* wall_ax, CapturedCells* captured, std::size_t first_slot,
+                  RowSums& sums) {
   double mass = 0, mx = 0, my = 0, max_u2 = 0;
 #pragma omp simd reduction(+ : mass, mx, my) reduction(max : max_u2)
   for (int x = x_begin; x < x_end; ++x) {
@@ -131,8 +155,11 @@ void collide_interior(const RowSources rs, int x_begin, int x_end, const RowRela
     if constexpr (kCapture)
       for (int i = 0; i < kQ; ++i) streamed[i] = f[i];
     const double cell_ax = kWallForce ? k.accel_x + wall_ax[x] : k.accel_x;
-    const CollidedCell c =
-        collide_cell<kOp, kLes, kForce || kWallForce>(f, row, k.les_coefficient, cell_ax, k.accel_y);
+    // Scalars, not a RowRelaxation copied per cell: GCC does not vectorize the copy.
+    const double tau = kLes ? cell_tau[x - x_begin] : row_tau;
+    const double omega = kLes ? cell_omega[x - x_begin] : row_omega;
+    const CollidedCell c = collide_cell<kOp, false, kForce || kWallForce>(
+        f, RowRelaxation{tau, omega}, 0.0, cell_ax, k.accel_y);
     for (int i = 0; i < kQ; ++i) rs.dst[i][x] = f[i];
     if constexpr (kCapture)
       record(*captured, first_slot + (x - x_begin), streamed, c, rs, x, k.collided_base);
@@ -145,6 +172,31 @@ void collide_interior(const RowSources rs, int x_begin, int x_end, const RowRela
   sums.mx += mx;
   sums.my += my;
   sums.max_u2 = std::max(sums.max_u2, max_u2);
+}
+
+// Cells per LES pass: its (tau*, omega) buffers and the populations it
+// read stay in L1 for the collision that follows.
+constexpr int kLesChunk = 256;
+
+template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
+void collide_interior(const RowSources rs, int x_begin, int x_end, const RowRelaxation& row,
+                      const KernelInputs& k, const double* wall_ax, CapturedCells* captured,
+                      std::size_t first_slot, RowSums& sums) {
+  if constexpr (!kLes) {
+    collide_span<kOp, false, kForce, kWallForce, kCapture>(rs, x_begin, x_end, row.tau0, row.omega0,
+                                                           nullptr, nullptr, k, wall_ax, captured,
+                                                           first_slot, sums);
+  } else {
+    alignas(64) double tau[kLesChunk], omega[kLesChunk];
+    for (int begin = x_begin; begin < x_end; begin += kLesChunk) {
+      const int end = std::min(x_end, begin + kLesChunk);
+      les_relaxation_pass<kForce, kWallForce>(rs, begin, end, row, k, wall_ax, tau, omega);
+      collide_span<kOp, true, kForce, kWallForce, kCapture>(rs, begin, end, row.tau0, row.omega0,
+                                                            tau, omega, k,
+                                                            wall_ax, captured,
+                                                            first_slot + (begin - x_begin), sums);
+    }
+  }
 }
 
 // The slot of seam column x among this row's runs, or kNotCaptured.

@@ -1,13 +1,18 @@
 // The kernel's Hermite form of the collision (engine/lbm/collision.hpp)
 // against the per-direction form of method.md section 3 (f_eq_i, f_neq_i,
 // Guo's S_i one direction at a time), and the kernel's tau* against the
-// closed form smagorinsky_tau_inv_rho. Both must agree to round-off.
+// closed form smagorinsky_tau_inv_rho. Both must agree to round-off. And the
+// fluid kernel, whose LES runs as a pass of its own before the collision,
+// against the textbook operator cell by cell.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numeric>
 #include <random>
+#include <vector>
 
 #include "engine/lbm/collision.hpp"
+#include "engine/lbm/fluid_solver.hpp"
 
 namespace pf::lbm {
 namespace {
@@ -92,6 +97,94 @@ TEST(CollisionForm, KernelTauIsTheClosedFormToRoundOff) {
     EXPECT_NEAR(les.tau, closed, 1e-15 * closed);
     EXPECT_NEAR(les.omega, 1.0 / closed, 1e-15 / closed);
   }
+}
+
+// The Smagorinsky relaxation time as Hou et al. (1996) and Malaspinas & Sagaut
+// (2012) write it, with nothing folded: nu_t = (C_s Delta)^2 |S| with
+// |S| = 3 sqrt(2) |Pi| / (2 rho tau*) and |Pi| = sqrt(Pi:Pi), so that
+// tau* = (tau0 + sqrt(tau0^2 + 18 sqrt(2) C_s^2 |Pi| / rho)) / 2 (Delta = 1).
+double textbook_smagorinsky_tau(double tau0, double cs, const double (&neq)[kQ], double rho) {
+  double pi[2][2] = {{0, 0}, {0, 0}};
+  for (int i = 0; i < kQ; ++i) {
+    const int c[2] = {kCx[i], kCy[i]};
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) pi[a][b] += c[a] * c[b] * neq[i];
+  }
+  double pi_pi = 0;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) pi_pi += pi[a][b] * pi[a][b];
+  return 0.5 * (tau0 + std::sqrt(tau0 * tau0 + 18.0 * std::sqrt(2.0) * cs * cs * std::sqrt(pi_pi) / rho));
+}
+
+// One step of the fluid kernel from random near-equilibrium states against the
+// per-direction operator with the textbook tau*, cell by cell: the kernel's
+// separate LES pass must give the same tau* and populations to round-off
+// (1e-15 relative for tau*, 1e-14 for |f_i - f_i,ref| / w_i, as above).
+void expect_kernel_matches_textbook(CollisionOperator op, StreamingScheme streaming) {
+  const int nx = 300, ny = 12;  // 298-cell interior rows: two LES chunks and a remainder
+  const double tau0 = 0.50003, cs = 0.14, ax = 3e-6, ay = -1e-6;
+  CollisionParameters p;
+  p.op = op;
+  p.tau0 = tau0;
+  p.smagorinsky_constant = cs;
+  FluidSolver solver(nx, ny, p, BoundaryY::kPeriodic, streaming);
+  FluidSolver captured(nx, ny, p, BoundaryY::kPeriodic, streaming);
+  solver.set_body_acceleration(ax, ay);
+  captured.set_body_acceleration(ax, ay);
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-0.05, 0.05), noise(-2e-3, 2e-3);
+  const std::size_t cells = static_cast<std::size_t>(nx) * ny;
+  std::vector<double> state(kQ * cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const double rho = 1.0 + u(rng), ux = u(rng), uy = u(rng);
+    for (int i = 0; i < kQ; ++i)
+      state[i * cells + c] = equilibrium(i, rho, ux, uy) + kWeight[i] * noise(rng);
+  }
+  solver.restore_post_collision_populations(state);
+  captured.restore_post_collision_populations(state);
+  std::vector<std::uint32_t> all(cells);
+  std::iota(all.begin(), all.end(), 0u);
+  captured.set_captured_cells(all);
+  // The populations each cell collides, before the step moves them.
+  std::vector<double> expected(kQ * cells), expected_tau(cells);
+  for (int y = 0; y < ny; ++y) {
+    for (int x = 0; x < nx; ++x) {
+      const std::size_t c = static_cast<std::size_t>(y) * nx + x;
+      double f[kQ];
+      solver.streamed_populations(x, y, f);
+      const CellMoments m = cell_moments(f, ax, ay);
+      double neq[kQ];
+      for (int i = 0; i < kQ; ++i) neq[i] = f[i] - equilibrium(i, m.rho, m.ux, m.uy);
+      expected_tau[c] = textbook_smagorinsky_tau(tau0, cs, neq, m.rho);
+      reference_collide(f, op, true, tau0, cs, ax, ay);
+      for (int i = 0; i < kQ; ++i) expected[i * cells + c] = f[i];
+    }
+  }
+  solver.step();
+  captured.stream_collide();
+  double worst_tau = 0;
+  for (std::size_t c = 0; c < cells; ++c)
+    worst_tau = std::max(worst_tau, std::abs(captured.captured().tau()[c] / expected_tau[c] - 1.0));
+  captured.finish_step();
+  const std::vector<double> result = solver.post_collision_populations();
+  double worst = 0;
+  for (int i = 0; i < kQ; ++i)
+    for (std::size_t c = 0; c < cells; ++c)
+      worst = std::max(worst, std::abs(result[i * cells + c] - expected[i * cells + c]) / kWeight[i]);
+  EXPECT_LT(worst_tau, 1e-15) << "largest relative difference of tau* from the textbook form";
+  EXPECT_LT(worst, 1e-14) << "largest |f_i - f_i,ref| / w_i";
+  // Capturing a cell changes nothing in its arithmetic.
+  EXPECT_EQ(result, captured.post_collision_populations());
+}
+
+TEST(CollisionForm, KernelRegularizedLesIsTheTextbookOperatorAa) {
+  expect_kernel_matches_textbook(CollisionOperator::kRegularized, StreamingScheme::kAa);
+}
+TEST(CollisionForm, KernelRegularizedLesIsTheTextbookOperatorPull) {
+  expect_kernel_matches_textbook(CollisionOperator::kRegularized, StreamingScheme::kPull);
+}
+TEST(CollisionForm, KernelBgkLesIsTheTextbookOperator) {
+  expect_kernel_matches_textbook(CollisionOperator::kBgk, StreamingScheme::kAa);
 }
 
 }  // namespace
