@@ -43,6 +43,9 @@ struct KernelVariant {
 };
 
 const char* streaming_name(lbm::StreamingScheme s) { return s == lbm::StreamingScheme::kAa ? "aa" : "pull"; }
+const char* precision_name(lbm::PopulationPrecision p) {
+  return p == lbm::PopulationPrecision::kFloat32 ? "float32" : "float64";
+}
 
 // The study's tau0 (docs/method.md section 2); C_s as the default scene. Each
 // operator under both streaming schemes, BGK first in each (the LES cost is
@@ -87,7 +90,8 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
   // the same minute: the coupled step's goal is a fraction of it.
   const perf::Throughput fluid_alone =
       perf::measure_fluid(simulation.nx(), simulation.ny(), simulation.fluid().collision(),
-                          simulation.fluid().streaming(), request.min_seconds);
+                          simulation.fluid().streaming(), request.min_seconds,
+                          simulation.fluid().precision());
 
   const std::optional<FrameCost> frame_cost = measure_frame_cost(simulation, scene, 20);
   // The same frames with the teaching preset's plots and labels (issue 15), in the same minute.
@@ -103,7 +107,7 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
   nlohmann::json result = {
       {"kernel", "coupled"},
       {"scene", scene.name},
-      {"precision", "float64"},
+      {"precision", precision_name(simulation.fluid().precision())},
       {"streaming", streaming_name(simulation.fluid().streaming())},
       {"limit_mlups", limit.mlups},
       {"nx", simulation.nx()},
@@ -195,11 +199,24 @@ int bench_command(const BenchRequest& request) {
   }
   if (sizes.empty()) sizes = {{500, 100}, {2000, 400}, {8000, 1600}};
   std::vector<int> threads = request.threads.empty() ? std::vector<int>{1, 2} : request.threads;
+  std::vector<lbm::PopulationPrecision> precisions;
+  for (const std::string& p : request.precisions)
+    precisions.push_back(p == "float32" ? lbm::PopulationPrecision::kFloat32
+                                        : lbm::PopulationPrecision::kFloat64);
+  if (precisions.empty()) precisions = {lbm::PopulationPrecision::kFloat64};
+  // Every kernel variant under every precision, BGK first in each scheme of each precision.
+  struct Measured {
+    KernelVariant variant;
+    lbm::PopulationPrecision precision;
+  };
+  std::vector<Measured> measured;
+  for (const lbm::PopulationPrecision p : precisions)
+    for (const KernelVariant& v : kVariants) measured.push_back({v, p});
 
   nlohmann::json rows = nlohmann::json::array();
   if (!request.json)
-    fmt::print("{:>11} {:>7} {:>16} {:>9} {:>9} {:>12} {:>10} {:>14} {:>10} {:>9} {:>9}\n",
-               "lattice", "threads", "kernel", "streaming", "MLUPS", "limit MLUPS", "% of limit",
+    fmt::print("{:>11} {:>7} {:>16} {:>9} {:>9} {:>9} {:>12} {:>10} {:>14} {:>10} {:>9} {:>9}\n",
+               "lattice", "threads", "kernel", "streaming", "precision", "MLUPS", "limit MLUPS", "% of limit",
                "in-place limit", "% in-place", "LES cost", "CPU MLUPS");
   for (const Size& size : sizes) {
     for (int t : threads) {
@@ -207,32 +224,34 @@ int bench_command(const BenchRequest& request) {
       // Every measurement `repeats` times, interleaved, keeping each one's best: on a shared
       // machine the best of interleaved rounds compares kernels under the most similar load.
       perf::Throughput limit, in_place;
-      std::vector<perf::Throughput> best(std::size(kVariants));
+      std::vector<perf::Throughput> best(measured.size());
       const auto keep_best = [](perf::Throughput& kept, const perf::Throughput& t) {
         if (t.mlups > kept.mlups) kept = t;
       };
       for (int round = 0; round < std::max(1, request.repeats); ++round) {
         keep_best(limit, perf::measure_stream_limit(size.nx, size.ny, request.min_seconds));
         keep_best(in_place, perf::measure_in_place_limit(size.nx, size.ny, request.min_seconds));
-        for (std::size_t k = 0; k < std::size(kVariants); ++k) {
-          const KernelVariant& v = kVariants[k];
+        for (std::size_t k = 0; k < measured.size(); ++k) {
+          const KernelVariant& v = measured[k].variant;
           lbm::CollisionParameters p;
           p.op = v.op;
           p.tau0 = kStudyTau0;
           p.smagorinsky_constant = v.smagorinsky_constant;
-          keep_best(best[k], perf::measure_fluid(size.nx, size.ny, p, v.streaming, request.min_seconds));
+          keep_best(best[k], perf::measure_fluid(size.nx, size.ny, p, v.streaming, request.min_seconds,
+                                                 measured[k].precision));
         }
       }
       double plain_bgk = 0;
-      for (std::size_t k = 0; k < std::size(kVariants); ++k) {
-        const KernelVariant& v = kVariants[k];
+      for (std::size_t k = 0; k < measured.size(); ++k) {
+        const KernelVariant& v = measured[k].variant;
+        const char* precision = precision_name(measured[k].precision);
         const perf::Throughput& fluid = best[k];
         if (v.op == lbm::CollisionOperator::kBgk && v.smagorinsky_constant == 0) plain_bgk = fluid.mlups;
         const double les_cost = plain_bgk > 0 ? plain_bgk / fluid.mlups - 1 : 0;
         rows.push_back({{"nx", size.nx},
                         {"ny", size.ny},
                         {"threads", t},
-                        {"precision", "float64"},
+                        {"precision", precision},
                         {"kernel", v.name},
                         {"streaming", streaming_name(v.streaming)},
                         {"mlups", fluid.mlups},
@@ -247,8 +266,8 @@ int bench_command(const BenchRequest& request) {
                         {"repeats", std::max(1, request.repeats)}});
         if (!request.json)
           fmt::print(
-              "{:>11} {:>7} {:>16} {:>9} {:>9.1f} {:>12.1f} {:>9.0f}% {:>14.1f} {:>9.0f}% {:>8.0f}% {:>9.1f}\n",
-              fmt::format("{}x{}", size.nx, size.ny), t, v.name, streaming_name(v.streaming),
+              "{:>11} {:>7} {:>16} {:>9} {:>9} {:>9.1f} {:>12.1f} {:>9.0f}% {:>14.1f} {:>9.0f}% {:>8.0f}% {:>9.1f}\n",
+              fmt::format("{}x{}", size.nx, size.ny), t, v.name, streaming_name(v.streaming), precision,
               fluid.mlups, limit.mlups, 100 * fluid.mlups / limit.mlups, in_place.mlups,
               100 * fluid.mlups / in_place.mlups, 100 * les_cost, fluid.cpu_mlups);
         std::fflush(stdout);
@@ -258,7 +277,8 @@ int bench_command(const BenchRequest& request) {
   if (!request.json)
     fmt::print("limit: a pure copy of the 9 population arrays (144 bytes per cell update, float64, "
                "two lattices); in-place limit: the 9 arrays read and written back in one lattice; "
-               "LES cost: time over plain BGK.\n\n");
+               "LES cost: time over plain BGK of the same scheme and precision. float32 kernels "
+               "move half the bytes of the float64 limits.\n\n");
   if (!request.json && !request.dem_disks.empty() && request.dem_disks.front() > 0)
     fmt::print("{:>11} {:>9} {:>16} {:>22} {:>14}\n", "DEM disks", "contacts", "ns / substep",
                "ns / disk / substep", "CPU ns / disk");

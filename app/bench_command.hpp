@@ -15,6 +15,8 @@ struct BenchRequest {
   bool json = false;
   double min_seconds = 1.0;
   int repeats = 1;  // interleaved rounds of the fluid measurements; each keeps its best
+  // Population storage of the 2D kernels: "float64", "float32"; empty: float64.
+  std::vector<std::string> precisions;
   // The coupled case (fluid + IMB + DEM) and the per-frame render cost on this
   // scene; empty: skip them.
   std::string coupled_scene = "scenes/validation.yaml";

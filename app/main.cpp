@@ -88,6 +88,9 @@ int run_cli(int argc, char** argv) {
                         "the 64^3 class; 254 is the 256^3 class, 5.6 GB)")
       ->capture_default_str();
   bench_cmd->add_flag("--json", bench.json, "Print JSON instead of a table");
+  bench_cmd->add_option("--precision", bench.precisions,
+                        "2D population storage, float64 or float32 (repeatable; default float64)")
+      ->check(CLI::IsMember({"float64", "float32"}));
   bench_cmd->add_option("--repeats", bench.repeats,
                         "Interleaved rounds of the fluid measurements, each keeping its best")
       ->capture_default_str();

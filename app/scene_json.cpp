@@ -57,7 +57,9 @@ nlohmann::json scene_to_json(const Scene& s) {
                 {"collision", collision_name(c.fluid.collision)},
                 {"smagorinsky_constant", c.fluid.smagorinsky_constant},
                 {"wall_model", c.fluid.wall_model == lbm::WallModel::kNone ? "none" : "mixing_length"},
-                {"streaming", c.fluid.streaming == lbm::StreamingScheme::kPull ? "pull" : "aa"}};
+                {"streaming", c.fluid.streaming == lbm::StreamingScheme::kPull ? "pull" : "aa"},
+                {"precision",
+                 c.fluid.precision == lbm::PopulationPrecision::kFloat32 ? "float32" : "float64"}};
   j["initial_flow"] = {{"velocity_m_s", c.initial_flow.velocity_m_s},
                        {"velocity_is", c.initial_flow.velocity_is_bulk ? "bulk" : "centreline"},
                        {"power_law_exponent", c.initial_flow.exponent},

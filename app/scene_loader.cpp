@@ -107,6 +107,10 @@ void read_fluid(MapReader r, sim::FluidConfig& fluid, sim::Geometry geometry) {
       r.choice("wall_model", {"none", "mixing_length"}, static_cast<int>(fluid.wall_model)));
   fluid.streaming = static_cast<lbm::StreamingScheme>(
       r.choice("streaming", {"pull", "aa"}, static_cast<int>(fluid.streaming)));
+  fluid.precision = static_cast<lbm::PopulationPrecision>(
+      r.choice("precision", {"float64", "float32"}, static_cast<int>(fluid.precision)));
+  if (pipe3d && fluid.precision != lbm::PopulationPrecision::kFloat64)
+    r.problem("precision", "geometry pipe3d stores float64 only: expected float64");
   if (pipe3d && fluid.wall_model != lbm::WallModel::kNone)
     r.problem("wall_model", "geometry pipe3d has no near-wall model yet: expected none");
 }

@@ -49,8 +49,10 @@ struct SolidTermInputs {
 
 // Blends the solid term into cell k's post-collision populations, element
 // collided_at[i][k] of `collided`, and returns the momentum it gave the fluid.
+// Real is the fluid's storage type (lbm::load_population).
+template <class Real>
 inline void apply_solid_term(const SolidTermInputs& in, const double* const (&streamed)[lbm::kQ],
-                             double* collided, const std::int64_t* const (&collided_at)[lbm::kQ],
+                             Real* collided, const std::int64_t* const (&collided_at)[lbm::kQ],
                              long k, double& gained_x, double& gained_y) {
   const double weight = in.weight[k];
   double gx = 0, gy = 0;
@@ -61,8 +63,9 @@ inline void apply_solid_term(const SolidTermInputs& in, const double* const (&st
     const double omega_s = f_o - f_i + lbm::equilibrium(i, in.rho[k], in.us_x[k], in.us_y[k]) -
                            lbm::equilibrium(o, in.rho[k], in.ux[k], in.uy[k]);
     // It already holds the fluid kernel's post-collision value of this cell.
-    double& out = collided[collided_at[i][k]];
-    out = (1.0 - weight) * out + weight * (f_i + omega_s);
+    Real& out = collided[collided_at[i][k]];
+    out = lbm::store_population<Real>(
+        (1.0 - weight) * lbm::load_population(out, i) + weight * (f_i + omega_s), i);
     gx += weight * omega_s * lbm::kCx[i];
     gy += weight * omega_s * lbm::kCy[i];
   }
@@ -284,7 +287,6 @@ void ImbCoupling::collide(lbm::FluidSolver& fluid, std::span<const SolidBody> bo
   }
   // The solid term for all covered cells at once, from the kernel's capture
   // (unit-stride over the cells, so it vectorizes like the kernel).
-  double* const collided = fluid.collided_populations();
   const std::int64_t* const collided_at[kQ] = {
       captured.collided_at(0), captured.collided_at(1), captured.collided_at(2),
       captured.collided_at(3), captured.collided_at(4), captured.collided_at(5),
@@ -296,13 +298,20 @@ void ImbCoupling::collide(lbm::FluidSolver& fluid, std::span<const SolidBody> bo
                            solid_velocity_x_.data(), solid_velocity_y_.data()};
   double* const gained_x = exchange_x_.data();
   double* const gained_y = exchange_y_.data();
-  // One thread for small particle sets: a parallel region costs more there.
-  if (groups > 8192) {
+  const auto apply_all = [&](auto* const collided) {
+    // One thread for small particle sets: a parallel region costs more there.
+    if (groups > 8192) {
 #pragma omp parallel for simd schedule(static)
-    for (long k = 0; k < groups; ++k) apply_solid_term(in, streamed, collided, collided_at, k, gained_x[k], gained_y[k]);
-  } else {
+      for (long k = 0; k < groups; ++k) apply_solid_term(in, streamed, collided, collided_at, k, gained_x[k], gained_y[k]);
+    } else {
 #pragma omp simd
-    for (long k = 0; k < groups; ++k) apply_solid_term(in, streamed, collided, collided_at, k, gained_x[k], gained_y[k]);
+      for (long k = 0; k < groups; ++k) apply_solid_term(in, streamed, collided, collided_at, k, gained_x[k], gained_y[k]);
+    }
+  };
+  if (fluid.precision() == lbm::PopulationPrecision::kFloat32) {
+    apply_all(fluid.collided_populations_float32());
+  } else {
+    apply_all(fluid.collided_populations());
   }
   // The bodies take the opposite of what the fluid gained (Newton's third
   // law), shared by their fraction of the cell; summed per body in cover

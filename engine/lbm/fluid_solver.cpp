@@ -2,6 +2,8 @@
 #include "engine/lbm/fluid_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <type_traits>
 #include <stdexcept>
 #include <string>
 
@@ -23,26 +25,30 @@ namespace {
 //                  cell, back in the post-collision layout.
 // In either AA pass a cell writes exactly the slots it read, so cells can be
 // updated in any order and in parallel.
+// Real is the storage type (double, or float holding f_i - w_i).
 enum class PassKind { kPull, kAaNeighbour, kAaLocal };
+template <class Real>
 struct LatticePass {
   PassKind kind;
-  const LbmField* in;
-  LbmField* out;
+  const BasicLbmField<Real>* in;
+  BasicLbmField<Real>* out;
 };
 
 // Pointers such that population i arriving at column x is src[i][x] and its
 // post-collision value goes to dst[i][x]: for every interior column
 // (1 <= x <= nx - 2) of row y, or, for one seam column x, with x the offset
 // (cell_pointers).
+template <class Real>
 struct RowSources {
-  const double* src[kQ];
-  double* dst[kQ];
+  const Real* src[kQ];
+  Real* dst[kQ];
 };
 
-RowSources row_sources(const LatticePass& pass, BoundaryY boundary, int y) {
-  RowSources rs{};
-  const LbmField& in = *pass.in;
-  LbmField& out = *pass.out;
+template <class Real>
+RowSources<Real> row_sources(const LatticePass<Real>& pass, BoundaryY boundary, int y) {
+  RowSources<Real> rs{};
+  const BasicLbmField<Real>& in = *pass.in;
+  BasicLbmField<Real>& out = *pass.out;
   const int nx = in.nx(), ny = in.ny();
   const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * nx;
   std::ptrdiff_t read_offset[kQ];
@@ -68,10 +74,11 @@ RowSources row_sources(const LatticePass& pass, BoundaryY boundary, int y) {
 }
 
 // The same for one cell (x, y) of any column, offset so that element x is it.
-RowSources cell_pointers(const LatticePass& pass, BoundaryY boundary, int x, int y) {
-  RowSources cs{};
-  const LbmField& in = *pass.in;
-  LbmField& out = *pass.out;
+template <class Real>
+RowSources<Real> cell_pointers(const LatticePass<Real>& pass, BoundaryY boundary, int x, int y) {
+  RowSources<Real> cs{};
+  const BasicLbmField<Real>& in = *pass.in;
+  BasicLbmField<Real>& out = *pass.out;
   const std::ptrdiff_t cell = static_cast<std::ptrdiff_t>(in.index(x, y));
   std::size_t read_slot[kQ];
   for (int i = 0; i < kQ; ++i) {
@@ -88,9 +95,10 @@ RowSources cell_pointers(const LatticePass& pass, BoundaryY boundary, int x, int
 }
 
 // What the kernel needs besides the lattice pass.
+template <class Real>
 struct KernelInputs {
   BoundaryY boundary;
-  const double* collided_base;  // what CapturedCells::collided_at() counts from
+  const Real* collided_base;  // what CapturedCells::collided_at() counts from
   const RowRelaxation* rows;
   double les_coefficient;  // 18 C_s^2
   double accel_x, accel_y;
@@ -103,8 +111,9 @@ struct RowSums {
   double mass = 0, mx = 0, my = 0, max_u2 = 0;
 };
 
+template <class Real>
 void record(CapturedCells& captured, std::size_t slot, const double (&streamed)[kQ],
-            const CollidedCell& c, const RowSources& rs, int x, const double* collided_base) {
+            const CollidedCell& c, const RowSources<Real>& rs, int x, const Real* collided_base) {
   for (int i = 0; i < kQ; ++i) captured.streamed(i)[slot] = streamed[i];
   for (int i = 0; i < kQ; ++i) captured.collided_at(i)[slot] = rs.dst[i] + x - collided_base;
   captured.rho()[slot] = c.rho;
@@ -119,13 +128,13 @@ void record(CapturedCells& captured, std::size_t slot, const double (&streamed)[
 // collision, the chain rho -> Pi -> two square roots -> 1/tau* holds up
 // every population of the cell and the loop runs at the latency of that chain;
 // alone, the loop is short enough for the core to overlap many cells.
-template <bool kForce, bool kWallForce>
-void les_relaxation_pass(const RowSources rs, int x_begin, int x_end, const RowRelaxation row,
-                         const KernelInputs& k, const double* wall_ax, double* tau, double* omega) {
+template <class Real, bool kForce, bool kWallForce>
+void les_relaxation_pass(const RowSources<Real> rs, int x_begin, int x_end, const RowRelaxation row,
+                         const KernelInputs<Real>& k, const double* wall_ax, double* tau, double* omega) {
 #pragma omp simd
   for (int x = x_begin; x < x_end; ++x) {
     double f[kQ];
-    for (int i = 0; i < kQ; ++i) f[i] = rs.src[i][x];
+    for (int i = 0; i < kQ; ++i) f[i] = load_population(rs.src[i][x], i);
     const double cell_ax = kWallForce ? k.accel_x + wall_ax[x] : k.accel_x;
     const bool forced = kForce || kWallForce;
     const CellMoments m = cell_moments(f, forced ? cell_ax : 0.0, forced ? k.accel_y : 0.0);
@@ -141,16 +150,16 @@ void les_relaxation_pass(const RowSources rs, int x_begin, int x_end, const RowR
 // with its own (tau*, omega) from les_relaxation_pass, otherwise with the row's.
 // With kCapture the cells are captured slots first_slot, first_slot + 1, ...;
 // with kWallForce each cell adds its column's wall acceleration wall_ax[x].
-template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
-void collide_span(const RowSources rs, int x_begin, int x_end, double row_tau, double row_omega,
-                  const double* cell_tau, const double* cell_omega, const KernelInputs& k,
+template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
+void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_tau, double row_omega,
+                  const double* cell_tau, const double* cell_omega, const KernelInputs<Real>& k,
                   const double* wall_ax, CapturedCells* captured, std::size_t first_slot,
                   RowSums& sums) {
   double mass = 0, mx = 0, my = 0, max_u2 = 0;
 #pragma omp simd reduction(+ : mass, mx, my) reduction(max : max_u2)
   for (int x = x_begin; x < x_end; ++x) {
     double f[kQ];
-    for (int i = 0; i < kQ; ++i) f[i] = rs.src[i][x];
+    for (int i = 0; i < kQ; ++i) f[i] = load_population(rs.src[i][x], i);
     double streamed[kQ];
     if constexpr (kCapture)
       for (int i = 0; i < kQ; ++i) streamed[i] = f[i];
@@ -160,7 +169,7 @@ void collide_span(const RowSources rs, int x_begin, int x_end, double row_tau, d
     const double omega = kLes ? cell_omega[x - x_begin] : row_omega;
     const CollidedCell c = collide_cell<kOp, false, kForce || kWallForce>(
         f, RowRelaxation{tau, omega}, 0.0, cell_ax, k.accel_y);
-    for (int i = 0; i < kQ; ++i) rs.dst[i][x] = f[i];
+    for (int i = 0; i < kQ; ++i) rs.dst[i][x] = store_population<Real>(f[i], i);
     if constexpr (kCapture)
       record(*captured, first_slot + (x - x_begin), streamed, c, rs, x, k.collided_base);
     mass += c.rho;
@@ -178,20 +187,20 @@ void collide_span(const RowSources rs, int x_begin, int x_end, double row_tau, d
 // read stay in L1 for the collision that follows.
 constexpr int kLesChunk = 256;
 
-template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
-void collide_interior(const RowSources rs, int x_begin, int x_end, const RowRelaxation& row,
-                      const KernelInputs& k, const double* wall_ax, CapturedCells* captured,
+template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
+void collide_interior(const RowSources<Real> rs, int x_begin, int x_end, const RowRelaxation& row,
+                      const KernelInputs<Real>& k, const double* wall_ax, CapturedCells* captured,
                       std::size_t first_slot, RowSums& sums) {
   if constexpr (!kLes) {
-    collide_span<kOp, false, kForce, kWallForce, kCapture>(rs, x_begin, x_end, row.tau0, row.omega0,
+    collide_span<Real, kOp, false, kForce, kWallForce, kCapture>(rs, x_begin, x_end, row.tau0, row.omega0,
                                                            nullptr, nullptr, k, wall_ax, captured,
                                                            first_slot, sums);
   } else {
     alignas(64) double tau[kLesChunk], omega[kLesChunk];
     for (int begin = x_begin; begin < x_end; begin += kLesChunk) {
       const int end = std::min(x_end, begin + kLesChunk);
-      les_relaxation_pass<kForce, kWallForce>(rs, begin, end, row, k, wall_ax, tau, omega);
-      collide_span<kOp, true, kForce, kWallForce, kCapture>(rs, begin, end, row.tau0, row.omega0,
+      les_relaxation_pass<Real, kForce, kWallForce>(rs, begin, end, row, k, wall_ax, tau, omega);
+      collide_span<Real, kOp, true, kForce, kWallForce, kCapture>(rs, begin, end, row.tau0, row.omega0,
                                                             tau, omega, k,
                                                             wall_ax, captured,
                                                             first_slot + (begin - x_begin), sums);
@@ -209,22 +218,22 @@ std::size_t seam_slot(std::span<const CapturedCells::Run> runs, int x) {
 
 // One row: the two seam columns (which wrap periodically), then the
 // unit-stride interior, whose captured runs are collided with their state recorded.
-template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce>
-FluidStepTotals stream_collide_row(const LatticePass& pass, const KernelInputs& k,
+template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce>
+FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
                                    CapturedCells& captured, int y, const double* wall_ax) {
   const int nx = pass.in->nx();
-  const RowSources rs = row_sources(pass, k.boundary, y);
+  const RowSources<Real> rs = row_sources(pass, k.boundary, y);
   const RowRelaxation& row = k.rows[y];
   const std::span<const CapturedCells::Run> runs = captured.row_runs(y);
   RowSums sums;
   for (int x : {0, nx - 1}) {
-    const RowSources cs = cell_pointers(pass, k.boundary, x, y);
+    const RowSources<Real> cs = cell_pointers(pass, k.boundary, x, y);
     if (const std::size_t slot = runs.empty() ? kNotCaptured : seam_slot(runs, x);
         slot != kNotCaptured) {
-      collide_interior<kOp, kLes, kForce, kWallForce, true>(cs, x, x + 1, row, k, wall_ax,
+      collide_interior<Real, kOp, kLes, kForce, kWallForce, true>(cs, x, x + 1, row, k, wall_ax,
                                                             &captured, slot, sums);
     } else {
-      collide_interior<kOp, kLes, kForce, kWallForce, false>(cs, x, x + 1, row, k, wall_ax,
+      collide_interior<Real, kOp, kLes, kForce, kWallForce, false>(cs, x, x + 1, row, k, wall_ax,
                                                              nullptr, 0, sums);
     }
   }
@@ -232,22 +241,22 @@ FluidStepTotals stream_collide_row(const LatticePass& pass, const KernelInputs& 
   for (const CapturedCells::Run& r : runs) {
     const int begin = std::max(r.x_begin, 1), end = std::min(r.x_end, nx - 1);
     if (begin >= end) continue;
-    collide_interior<kOp, kLes, kForce, kWallForce, false>(rs, x, begin, row, k, wall_ax, nullptr,
+    collide_interior<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, begin, row, k, wall_ax, nullptr,
                                                            0, sums);
-    collide_interior<kOp, kLes, kForce, kWallForce, true>(rs, begin, end, row, k, wall_ax,
+    collide_interior<Real, kOp, kLes, kForce, kWallForce, true>(rs, begin, end, row, k, wall_ax,
                                                           &captured,
                                                           r.first_slot + (begin - r.x_begin), sums);
     x = end;
   }
-  collide_interior<kOp, kLes, kForce, kWallForce, false>(rs, x, nx - 1, row, k, wall_ax, nullptr,
+  collide_interior<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, nx - 1, row, k, wall_ax, nullptr,
                                                          0, sums);
   return {sums.mass, sums.mx, sums.my, sums.max_u2};
 }
 
 // Totals are reduced per row, then over rows in order: the sums do not depend
 // on the thread count, so a run is bit-reproducible with any number of threads.
-template <CollisionOperator kOp, bool kLes, bool kForce>
-FluidStepTotals stream_collide_kernel(const LatticePass& pass, const KernelInputs& k,
+template <class Real, CollisionOperator kOp, bool kLes, bool kForce>
+FluidStepTotals stream_collide_kernel(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
                                       CapturedCells& captured,
                                       std::vector<FluidStepTotals>& rows) {
   const int ny = pass.in->ny();
@@ -257,8 +266,8 @@ FluidStepTotals stream_collide_kernel(const LatticePass& pass, const KernelInput
     const std::span<const double> wall =
         y == 0 ? k.wall_ax_bottom : (y == ny - 1 ? k.wall_ax_top : std::span<const double>{});
     rows[y] = wall.empty()
-                  ? stream_collide_row<kOp, kLes, kForce, false>(pass, k, captured, y, nullptr)
-                  : stream_collide_row<kOp, kLes, kForce, true>(pass, k, captured, y, wall.data());
+                  ? stream_collide_row<Real, kOp, kLes, kForce, false>(pass, k, captured, y, nullptr)
+                  : stream_collide_row<Real, kOp, kLes, kForce, true>(pass, k, captured, y, wall.data());
   }
   FluidStepTotals total;
   for (const FluidStepTotals& r : rows) {
@@ -270,37 +279,78 @@ FluidStepTotals stream_collide_kernel(const LatticePass& pass, const KernelInput
   return total;
 }
 
-template <CollisionOperator kOp, bool kLes>
-FluidStepTotals dispatch_force(const LatticePass& pass, const KernelInputs& k,
+template <class Real, CollisionOperator kOp, bool kLes>
+FluidStepTotals dispatch_force(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
                                CapturedCells& captured, std::vector<FluidStepTotals>& rows) {
   if (k.accel_x != 0.0 || k.accel_y != 0.0)
-    return stream_collide_kernel<kOp, kLes, true>(pass, k, captured, rows);
-  return stream_collide_kernel<kOp, kLes, false>(pass, k, captured, rows);
+    return stream_collide_kernel<Real, kOp, kLes, true>(pass, k, captured, rows);
+  return stream_collide_kernel<Real, kOp, kLes, false>(pass, k, captured, rows);
 }
 
-template <CollisionOperator kOp>
-FluidStepTotals dispatch_les(const LatticePass& pass, const KernelInputs& k, bool les,
+template <class Real, CollisionOperator kOp>
+FluidStepTotals dispatch_les(const LatticePass<Real>& pass, const KernelInputs<Real>& k, bool les,
                              CapturedCells& captured, std::vector<FluidStepTotals>& rows) {
-  if (les) return dispatch_force<kOp, true>(pass, k, captured, rows);
-  return dispatch_force<kOp, false>(pass, k, captured, rows);
+  if (les) return dispatch_force<Real, kOp, true>(pass, k, captured, rows);
+  return dispatch_force<Real, kOp, false>(pass, k, captured, rows);
+}
+
+template <class Real>
+FluidStepTotals dispatch_operator(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
+                                  CollisionOperator op, bool les, CapturedCells& captured,
+                                  std::vector<FluidStepTotals>& rows) {
+  if (op == CollisionOperator::kRegularized)
+    return dispatch_les<Real, CollisionOperator::kRegularized>(pass, k, les, captured, rows);
+  return dispatch_les<Real, CollisionOperator::kBgk>(pass, k, les, captured, rows);
+}
+
+// The current post-collision state in the pull layout, as put(slot, stored)
+// calls (population slot / cells of the stored value): where the AA lattice holds streamed populations,
+// f_i(x, y) came from the post-collision population at its pull source.
+template <class Real, class Put>
+void for_each_post_collision(const BasicLbmField<Real>& lattice, BoundaryY boundary,
+                             bool streamed_in_place, Put&& put) {
+  const std::size_t cells = lattice.cells();
+  for (int y = 0; y < lattice.ny(); ++y) {
+    for (int x = 0; x < lattice.nx(); ++x) {
+      for (int i = 0; i < kQ; ++i) {
+        if (streamed_in_place) {
+          put(pull_source_slot(lattice, boundary, i, x, y), lattice.at(kOpposite[i], x, y));
+        } else {
+          put(i * cells + lattice.index(x, y), lattice.at(i, x, y));
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
 
 FluidSolver::FluidSolver(int nx, int ny, const CollisionParameters& collision,
-                         BoundaryY boundary, StreamingScheme streaming)
+                         BoundaryY boundary, StreamingScheme streaming,
+                         PopulationPrecision precision)
     : collision_(collision),
       boundary_(boundary),
       streaming_(streaming),
-      lattice_(nx, ny),
+      precision_(precision),
       row_tau0_(ny, collision.tau0),
       rows_(ny, RowRelaxation{collision.tau0, 1.0 / collision.tau0}) {
   if (!(collision.tau0 > 0.5)) throw std::invalid_argument("FluidSolver: tau0 must exceed 1/2");
   if (collision.smagorinsky_constant < 0)
     throw std::invalid_argument("FluidSolver: the Smagorinsky constant must be >= 0");
-  if (streaming_ == StreamingScheme::kPull) next_ = LbmField(nx, ny);
+  const bool two_lattices = streaming_ == StreamingScheme::kPull;
+  if (precision_ == PopulationPrecision::kFloat64) {
+    lattice_ = LbmField(nx, ny);
+    if (two_lattices) next_ = LbmField(nx, ny);
+  } else {
+    lattice32_ = LbmField32(nx, ny);
+    if (two_lattices) next32_ = LbmField32(nx, ny);
+  }
   set_captured_cells({});
 }
+
+int FluidSolver::nx() const { return float32() ? lattice32_.nx() : lattice_.nx(); }
+int FluidSolver::ny() const { return float32() ? lattice32_.ny() : lattice_.ny(); }
+std::size_t FluidSolver::cells() const { return float32() ? lattice32_.cells() : lattice_.cells(); }
 
 void FluidSolver::set_row_relaxation(std::span<const double> tau0) {
   if (tau0.size() != row_tau0_.size())
@@ -319,57 +369,73 @@ void FluidSolver::set_body_acceleration(double gx, double gy) {
 
 void FluidSolver::initialize_equilibrium(std::span<const double> rho, std::span<const double> ux,
                                          std::span<const double> uy) {
-  const std::size_t n = lattice_.cells();
+  const std::size_t n = cells();
   if (rho.size() != n || ux.size() != n || uy.size() != n)
     throw std::invalid_argument("FluidSolver::initialize_equilibrium: field size mismatch");
-  for (int i = 0; i < kQ; ++i) {
-    double* f = lattice_.direction(i);
-    for (std::size_t c = 0; c < n; ++c) f[c] = equilibrium(i, rho[c], ux[c], uy[c]);
-  }
+  with_lattice([&](auto& lattice) {
+    using Real = std::remove_reference_t<decltype(lattice.raw()[0])>;
+    for (int i = 0; i < kQ; ++i) {
+      Real* f = lattice.direction(i);
+      for (std::size_t c = 0; c < n; ++c)
+        f[c] = store_population<Real>(equilibrium(i, rho[c], ux[c], uy[c]), i);
+    }
+  });
   streamed_in_place_ = false;
 }
 
-FluidStepTotals FluidSolver::stream_collide() {
-  LatticePass pass{PassKind::kPull, &lattice_, &next_};
+template <class Real>
+FluidStepTotals FluidSolver::stream_collide_on(BasicLbmField<Real>& lattice, BasicLbmField<Real>& next) {
+  LatticePass<Real> pass{PassKind::kPull, &lattice, &next};
   if (streaming_ == StreamingScheme::kAa)
-    pass = {streamed_in_place_ ? PassKind::kAaLocal : PassKind::kAaNeighbour, &lattice_, &lattice_};
-  collided_base_ = pass.out->raw().data();
+    pass = {streamed_in_place_ ? PassKind::kAaLocal : PassKind::kAaNeighbour, &lattice, &lattice};
+  Real* const collided_base = pass.out->raw().data();
+  collided_base_ = collided_base;
   const double cs = collision_.smagorinsky_constant;
-  const KernelInputs k{boundary_,   collided_base_, rows_.data(), 18.0 * cs * cs, accel_x_,
-                       accel_y_,    wall_ax_bottom_, wall_ax_top_};
-  const bool les = cs != 0.0;
-  if (collision_.op == CollisionOperator::kRegularized)
-    return dispatch_les<CollisionOperator::kRegularized>(pass, k, les, captured_, row_totals_);
-  return dispatch_les<CollisionOperator::kBgk>(pass, k, les, captured_, row_totals_);
+  const KernelInputs<Real> k{boundary_,   collided_base,   rows_.data(), 18.0 * cs * cs, accel_x_,
+                             accel_y_,    wall_ax_bottom_, wall_ax_top_};
+  return dispatch_operator(pass, k, collision_.op, cs != 0.0, captured_, row_totals_);
+}
+
+FluidStepTotals FluidSolver::stream_collide() {
+  if (float32()) return stream_collide_on(lattice32_, next32_);
+  return stream_collide_on(lattice_, next_);
 }
 
 void FluidSolver::finish_step() {
   if (streaming_ == StreamingScheme::kPull) {
     lattice_.raw().swap(next_.raw());
+    lattice32_.raw().swap(next32_.raw());
   } else {
     streamed_in_place_ = !streamed_in_place_;
   }
   collided_base_ = nullptr;
 }
 
+double* FluidSolver::collided_populations() {
+  return float32() ? nullptr : static_cast<double*>(collided_base_);
+}
+float* FluidSolver::collided_populations_float32() {
+  return float32() ? static_cast<float*>(collided_base_) : nullptr;
+}
+
 void FluidSolver::streamed_populations(int x, int y, double (&f)[kQ]) const {
-  if (!streamed_in_place_) {
-    gather_cell(lattice_, boundary_, x, y, f);
-    return;
-  }
-  for (int i = 0; i < kQ; ++i) f[i] = lattice_.at(kOpposite[i], x, y);
+  with_lattice([&](const auto& lattice) {
+    for (int i = 0; i < kQ; ++i) {
+      f[i] = streamed_in_place_ ? load_population(lattice.at(kOpposite[i], x, y), i)
+                                : load_population(lattice.raw()[pull_source_slot(lattice, boundary_, i, x, y)], i);
+    }
+  });
 }
 
 std::span<const double> FluidSolver::post_collision_populations(std::vector<double>& scratch) const {
-  if (!streamed_in_place_) return lattice_.raw();
-  // f_i(x, y) came from the post-collision population at its pull source.
-  scratch.resize(lattice_.raw().size());
-  for (int y = 0; y < ny(); ++y) {
-    for (int x = 0; x < nx(); ++x) {
-      for (int i = 0; i < kQ; ++i)
-        scratch[pull_source_slot(lattice_, boundary_, i, x, y)] = lattice_.at(kOpposite[i], x, y);
-    }
-  }
+  if (!float32() && !streamed_in_place_) return lattice_.raw();
+  scratch.resize(population_count());
+  with_lattice([&](const auto& lattice) {
+    const std::size_t n = lattice.cells();
+    for_each_post_collision(lattice, boundary_, streamed_in_place_, [&](std::size_t slot, auto stored) {
+      scratch[slot] = load_population(stored, static_cast<int>(slot / n));
+    });
+  });
   return scratch;
 }
 
@@ -379,12 +445,48 @@ std::vector<double> FluidSolver::post_collision_populations() const {
   return {p.begin(), p.end()};
 }
 
+std::size_t FluidSolver::population_count() const { return kQ * cells(); }
+
+void FluidSolver::check_population_count(std::size_t n, const char* caller) const {
+  if (n != population_count())
+    throw std::invalid_argument(std::string("FluidSolver::") + caller + ": " + std::to_string(n) +
+                                " populations for " + std::to_string(population_count()));
+}
+
 void FluidSolver::restore_post_collision_populations(std::vector<double> populations) {
-  if (populations.size() != lattice_.raw().size())
-    throw std::invalid_argument("FluidSolver::restore_post_collision_populations: " +
-                                std::to_string(populations.size()) + " populations for " +
-                                std::to_string(lattice_.raw().size()));
-  lattice_.raw() = std::move(populations);
+  check_population_count(populations.size(), "restore_post_collision_populations");
+  if (float32()) {
+    const std::size_t n = cells();
+    for (std::size_t slot = 0; slot < populations.size(); ++slot)
+      lattice32_.raw()[slot] = store_population<float>(populations[slot], static_cast<int>(slot / n));
+  } else {
+    lattice_.raw() = std::move(populations);
+  }
+  streamed_in_place_ = false;
+}
+
+std::span<const double> FluidSolver::stored_populations(std::vector<double>& scratch) const {
+  if (!float32()) return post_collision_populations(scratch);
+  scratch.resize(population_count());
+  for_each_post_collision(lattice32_, boundary_, streamed_in_place_,
+                          [&](std::size_t slot, float stored) { scratch[slot] = stored; });
+  return scratch;
+}
+
+void FluidSolver::restore_stored_populations(std::vector<double> stored) {
+  check_population_count(stored.size(), "restore_stored_populations");
+  if (!float32()) {
+    restore_post_collision_populations(std::move(stored));
+    return;
+  }
+  for (std::size_t slot = 0; slot < stored.size(); ++slot) {
+    const float value = static_cast<float>(stored[slot]);
+    if (static_cast<double>(value) != stored[slot] && std::isfinite(stored[slot]))
+      throw std::invalid_argument(
+          "FluidSolver::restore_stored_populations: a stored value is not a float32 (the state "
+          "was written with float64 storage)");
+    lattice32_.raw()[slot] = value;
+  }
   streamed_in_place_ = false;
 }
 
@@ -392,8 +494,8 @@ void FluidSolver::set_wall_acceleration(std::span<const double> bottom,
                                         std::span<const double> top) {
   if (boundary_ != BoundaryY::kSlipWalls)
     throw std::invalid_argument("FluidSolver::set_wall_acceleration: only slip walls take a wall stress");
-  const std::size_t nx = static_cast<std::size_t>(lattice_.nx());
-  if (bottom.size() != nx || top.size() != nx)
+  const std::size_t columns = static_cast<std::size_t>(nx());
+  if (bottom.size() != columns || top.size() != columns)
     throw std::invalid_argument("FluidSolver::set_wall_acceleration: one value per column expected");
   wall_ax_bottom_.assign(bottom.begin(), bottom.end());
   wall_ax_top_.assign(top.begin(), top.end());
@@ -401,7 +503,7 @@ void FluidSolver::set_wall_acceleration(std::span<const double> bottom,
 
 double FluidSolver::acceleration_x_at(int x, int y) const {
   if (y == 0 && !wall_ax_bottom_.empty()) return accel_x_ + wall_ax_bottom_[x];
-  if (y == lattice_.ny() - 1 && !wall_ax_top_.empty()) return accel_x_ + wall_ax_top_[x];
+  if (y == ny() - 1 && !wall_ax_top_.empty()) return accel_x_ + wall_ax_top_[x];
   return accel_x_;
 }
 
@@ -412,8 +514,8 @@ FluidStepTotals FluidSolver::step() {
 }
 
 void FluidSolver::streamed_row_velocity_x(int y, std::vector<double>& ux) const {
-  ux.resize(lattice_.nx());
-  for (int x = 0; x < lattice_.nx(); ++x) {
+  ux.resize(nx());
+  for (int x = 0; x < nx(); ++x) {
     double f[kQ];
     streamed_populations(x, y, f);
     ux[x] = cell_moments(f, accel_x_, accel_y_).ux;
@@ -421,19 +523,18 @@ void FluidSolver::streamed_row_velocity_x(int y, std::vector<double>& ux) const 
 }
 
 void FluidSolver::compute_macroscopic(MacroscopicFields& out) const {
-  const std::size_t n = lattice_.cells();
+  const std::size_t n = cells();
   out.rho.resize(n);
   out.ux.resize(n);
   out.uy.resize(n);
-  const int nx = lattice_.nx();
-  const int ny = lattice_.ny();
+  const int columns = nx(), rows = ny();
 #pragma omp parallel for schedule(static)
-  for (int y = 0; y < ny; ++y) {
-    for (int x = 0; x < nx; ++x) {
+  for (int y = 0; y < rows; ++y) {
+    for (int x = 0; x < columns; ++x) {
       double f[kQ];
       streamed_populations(x, y, f);
       const CellMoments m = cell_moments(f, acceleration_x_at(x, y), accel_y_);
-      const std::size_t c = lattice_.index(x, y);
+      const std::size_t c = static_cast<std::size_t>(y) * columns + x;
       out.rho[c] = m.rho;
       out.ux[c] = m.ux;
       out.uy[c] = m.uy;

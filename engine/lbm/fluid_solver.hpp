@@ -32,10 +32,13 @@ class FluidSolver {
  public:
   FluidSolver(int nx, int ny, const CollisionParameters& collision,
               BoundaryY boundary = BoundaryY::kWalls,
-              StreamingScheme streaming = StreamingScheme::kAa);
+              StreamingScheme streaming = StreamingScheme::kAa,
+              PopulationPrecision precision = PopulationPrecision::kFloat64);
 
-  int nx() const { return lattice_.nx(); }
-  int ny() const { return lattice_.ny(); }
+  int nx() const;
+  int ny() const;
+  std::size_t cells() const;
+  PopulationPrecision precision() const { return precision_; }
   const CollisionParameters& collision() const { return collision_; }
   BoundaryY boundary() const { return boundary_; }
   StreamingScheme streaming() const { return streaming_; }
@@ -70,8 +73,11 @@ class FluidSolver {
   FluidStepTotals step();
 
   // Where the last stream_collide() left the post-collision populations:
-  // population i of captured cell k is element captured().collided_at(i)[k].
-  double* collided_populations() { return collided_base_; }
+  // population i of captured cell k is element captured().collided_at(i)[k]
+  // of the float64 lattice, or under float32 storage of the float32 lattice
+  // (which holds f_i - w_i, see load_population). The other one is null.
+  double* collided_populations();
+  float* collided_populations_float32();
 
   // Per-row base relaxation time (molecular plus a wall model's eddy
   // viscosity): row y relaxes towards tau0[y], with the LES on top. Every row
@@ -86,15 +92,22 @@ class FluidSolver {
   // The populations arriving at (x, y) that the next collision starts from.
   void streamed_populations(int x, int y, double (&f)[kQ]) const;
 
-  // The current post-collision state in the pull kernel's layout (LbmField:
-  // population i of cell (x, y), before it streams, at i * cells + y * nx + x),
-  // whatever the scheme: for checkpoints and comparisons. The lattice itself
-  // where it is in that layout, else reordered into scratch.
+  // The current post-collision populations in the pull kernel's layout
+  // (LbmField: population i of cell (x, y), before it streams, at
+  // i * cells + y * nx + x), whatever the scheme and precision: for
+  // comparisons. The float64 lattice itself where it is in that layout, else
+  // reordered (and widened) into scratch.
   std::span<const double> post_collision_populations(std::vector<double>& scratch) const;
   std::vector<double> post_collision_populations() const;
-  std::size_t population_count() const { return lattice_.raw().size(); }
-  // Replaces the state by post-collision populations in that layout.
+  std::size_t population_count() const;
+  // Replaces the state by post-collision populations in that layout (rounded
+  // to the storage precision).
   void restore_post_collision_populations(std::vector<double> populations);
+  // The state exactly as stored, in the same layout, for checkpoints: the
+  // populations under float64 storage, f_i - w_i under float32 (each value a
+  // float32 widened to double, so that a restart is bit for bit).
+  std::span<const double> stored_populations(std::vector<double>& scratch) const;
+  void restore_stored_populations(std::vector<double> stored);
 
   // The streamwise velocity of row y that the next collision will see, with
   // the body force's half shift but not the wall stress's (which is computed
@@ -106,18 +119,43 @@ class FluidSolver {
   void compute_macroscopic(MacroscopicFields& out) const;
 
  private:
+  bool float32() const { return precision_ == PopulationPrecision::kFloat32; }
+  // f(lattice) on the lattice of this precision.
+  template <class F>
+  void with_lattice(F&& f) {
+    if (float32()) {
+      f(lattice32_);
+    } else {
+      f(lattice_);
+    }
+  }
+  template <class F>
+  void with_lattice(F&& f) const {
+    if (float32()) {
+      f(lattice32_);
+    } else {
+      f(lattice_);
+    }
+  }
+  template <class Real>
+  FluidStepTotals stream_collide_on(BasicLbmField<Real>& lattice, BasicLbmField<Real>& next);
+  void check_population_count(std::size_t n, const char* caller) const;
+
   CollisionParameters collision_;
   BoundaryY boundary_;
   StreamingScheme streaming_;
+  PopulationPrecision precision_;
   double accel_x_ = 0;
   double accel_y_ = 0;
   // The current state. Pull: post-collision, in the LbmField layout. AA: the
   // same after an even number of passes; after an odd number it holds the
   // streamed populations, f_i(x, y) in the opposite direction's slot of (x, y).
+  // Only the pair of the storage precision is allocated.
   LbmField lattice_;
   LbmField next_;  // pull only: the second lattice
+  LbmField32 lattice32_, next32_;
   bool streamed_in_place_ = false;  // AA: the lattice holds streamed populations
-  double* collided_base_ = nullptr;
+  void* collided_base_ = nullptr;
   std::vector<double> row_tau0_;
   std::vector<RowRelaxation> rows_;  // row_tau0_ with 1/tau0, as the kernel reads it
   CapturedCells captured_;

@@ -2,37 +2,74 @@
 #pragma once
 
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/lbm/d2q9.hpp"
 
 namespace pf::lbm {
 
+// How the fluid stores its populations (docs/method.md section 3, "Storage
+// precision"); the arithmetic is float64 either way. kFloat32 stores
+// f_i - w_i (FluidX3D's shift): the deviation from rest, which float32
+// resolves to ~1e-7 of itself instead of ~1e-7 of f_i.
+enum class PopulationPrecision { kFloat64, kFloat32 };
+
+// Population i as the arithmetic sees it, from its stored value, and back.
+// float storage holds f_i - w_i; double storage f_i itself (nothing added, so
+// float64 runs stay bit for bit what they were).
+template <class Real>
+inline double load_population(Real stored, int i) {
+  if constexpr (sizeof(Real) == sizeof(double)) {
+    (void)i;
+    return stored;
+  } else {
+    return static_cast<double>(stored) + kWeight[i];
+  }
+}
+template <class Real>
+inline Real store_population(double f, int i) {
+  if constexpr (sizeof(Real) == sizeof(double)) {
+    (void)i;
+    return f;
+  } else {
+    return static_cast<Real>(f - kWeight[i]);
+  }
+}
+
 // Population i of cell (x, y) lives at f[i * cells + y * nx + x]: each
 // direction is one contiguous array, so the kernel streams 9 unit-stride arrays.
-class LbmField {
+// Real is double (the populations) or float (the populations minus their weights).
+template <class Real>
+class BasicLbmField {
  public:
-  LbmField() = default;
-  LbmField(int nx, int ny);
+  BasicLbmField() = default;
+  BasicLbmField(int nx, int ny)
+      : nx_(nx), ny_(ny), cells_(static_cast<std::size_t>(nx) * ny), data_(kQ * cells_, Real(0)) {
+    if (nx < 3 || ny < 2) throw std::invalid_argument("LbmField: lattice must be at least 3 x 2 cells");
+  }
 
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   std::size_t cells() const { return cells_; }
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * nx_ + x; }
 
-  double* direction(int i) { return data_.data() + i * cells_; }
-  const double* direction(int i) const { return data_.data() + i * cells_; }
-  double& at(int i, int x, int y) { return data_[i * cells_ + index(x, y)]; }
-  double at(int i, int x, int y) const { return data_[i * cells_ + index(x, y)]; }
+  Real* direction(int i) { return data_.data() + i * cells_; }
+  const Real* direction(int i) const { return data_.data() + i * cells_; }
+  Real& at(int i, int x, int y) { return data_[i * cells_ + index(x, y)]; }
+  Real at(int i, int x, int y) const { return data_[i * cells_ + index(x, y)]; }
 
-  std::vector<double>& raw() { return data_; }
-  const std::vector<double>& raw() const { return data_; }
+  std::vector<Real>& raw() { return data_; }
+  const std::vector<Real>& raw() const { return data_; }
 
  private:
   int nx_ = 0;
   int ny_ = 0;
   std::size_t cells_ = 0;
-  std::vector<double> data_;
+  std::vector<Real> data_;
 };
+
+using LbmField = BasicLbmField<double>;
+using LbmField32 = BasicLbmField<float>;
 
 }  // namespace pf::lbm

@@ -44,7 +44,9 @@ inline PullSource pull_source(int nx, int ny, BoundaryY boundary, int i, int x, 
 }
 
 // The index in LbmField::raw() of that source.
-inline std::size_t pull_source_slot(const LbmField& field, BoundaryY boundary, int i, int x, int y) {
+template <class Real>
+inline std::size_t pull_source_slot(const BasicLbmField<Real>& field, BoundaryY boundary, int i,
+                                    int x, int y) {
   const PullSource s = pull_source(field.nx(), field.ny(), boundary, i, x, y);
   return s.direction * field.cells() + field.index(s.x, s.y);
 }

@@ -45,8 +45,9 @@ double process_cpu_seconds() { return cpu_seconds(CLOCK_PROCESS_CPUTIME_ID); }
 double thread_cpu_seconds() { return cpu_seconds(CLOCK_THREAD_CPUTIME_ID); }
 
 Throughput measure_fluid(int nx, int ny, const lbm::CollisionParameters& collision,
-                         lbm::StreamingScheme streaming, double min_seconds) {
-  lbm::FluidSolver solver(nx, ny, collision, lbm::BoundaryY::kWalls, streaming);
+                         lbm::StreamingScheme streaming, double min_seconds,
+                         lbm::PopulationPrecision precision) {
+  lbm::FluidSolver solver(nx, ny, collision, lbm::BoundaryY::kWalls, streaming, precision);
   lbm::PowerLawProfile profile;
   profile.centreline_velocity = 0.01;
   profile.perturbation = 1e-3;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "engine/lbm/collision.hpp"
+#include "engine/lbm/lbm_field.hpp"
 #include "engine/lbm/streaming.hpp"
 
 namespace pf::perf {
@@ -27,7 +28,8 @@ inline constexpr double kBytesPerCellUpdate = 2 * 9 * 8;
 // Runs the fused kernel on an nx x ny perturbed channel for at least
 // `min_seconds` (after one warm-up step) with the current OpenMP thread count.
 Throughput measure_fluid(int nx, int ny, const lbm::CollisionParameters& collision,
-                         lbm::StreamingScheme streaming, double min_seconds);
+                         lbm::StreamingScheme streaming, double min_seconds,
+                         lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64);
 // The same for stream_copy (the limit the fluid kernel's memory traffic sets).
 Throughput measure_stream_limit(int nx, int ny, double min_seconds);
 // The same for stream_in_place (the limit of an in-place scheme on one lattice).

@@ -44,7 +44,7 @@ constexpr std::size_t kDiskBytes = 4 + 17 * 8;
 constexpr std::size_t kHistoryBytes = 2 * 4 + 2 * 8;
 constexpr std::size_t kLoadBytes = 3 * 8;
 constexpr std::size_t kSaltationBytes = 4 + 1 + 4 + 2 * 8;
-constexpr std::size_t kFluidHeadBytes = 2 * 4 + 2 * 8 + 8;
+constexpr std::size_t kFluidHeadBytes = 3 * 4 + 2 * 8 + 8;
 
 std::string tag_text(const Tag& tag) { return std::string(tag.data(), tag.size()); }
 
@@ -214,10 +214,11 @@ void write_all(HashingWriter& out, const Simulation& simulation, const Checkpoin
 
   const lbm::FluidSolver& fluid = simulation.fluid();
   std::vector<double> reordered;  // only where the lattice is not in that layout (AA, odd step)
-  const std::span<const double> populations = fluid.post_collision_populations(reordered);
+  const std::span<const double> populations = fluid.stored_populations(reordered);
   ByteBuffer fluid_head;
   fluid_head.put(static_cast<std::int32_t>(fluid.nx()));
   fluid_head.put(static_cast<std::int32_t>(fluid.ny()));
+  fluid_head.put(static_cast<std::int32_t>(fluid.precision()));
   fluid_head.put(fluid.body_acceleration_x());
   fluid_head.put(fluid.body_acceleration_y());
   fluid_head.put(static_cast<std::uint64_t>(populations.size()));
@@ -464,6 +465,12 @@ void parse_fluid(HashingReader& in, std::uint64_t length, ParsedCheckpoint& out)
   Cursor c(head, context);
   out.fluid_nx = c.get<std::int32_t>();
   out.fluid_ny = c.get<std::int32_t>();
+  const auto precision = c.get<std::int32_t>();
+  if (precision != static_cast<std::int32_t>(lbm::PopulationPrecision::kFloat64) &&
+      precision != static_cast<std::int32_t>(lbm::PopulationPrecision::kFloat32))
+    throw CheckpointError(context + " is corrupt: unknown population precision " +
+                          std::to_string(precision));
+  out.state.precision = static_cast<lbm::PopulationPrecision>(precision);
   out.state.body_acceleration_x = c.get<double>();
   out.state.body_acceleration_y = c.get<double>();
   const std::uint64_t n = c.get<std::uint64_t>();
@@ -696,6 +703,15 @@ CheckpointMeta restore_checkpoint(const std::string& path, Simulation& simulatio
     msg << "checkpoint " << path << " holds a " << meta.nx << " x " << meta.ny
         << " lattice, this scene has " << simulation.nx() << " x " << simulation.ny();
     throw CheckpointError(msg.str());
+  }
+  if (parsed.state.precision != simulation.fluid().precision()) {
+    const auto name = [](lbm::PopulationPrecision p) {
+      return p == lbm::PopulationPrecision::kFloat32 ? "float32" : "float64";
+    };
+    throw CheckpointError("checkpoint " + path + " stores " + name(parsed.state.precision) +
+                          " populations, this scene asks for fluid.precision: " +
+                          name(simulation.fluid().precision()) +
+                          "; resume with the precision the run was written with");
   }
   const std::size_t particles = simulation.particles() ? simulation.particles()->disks().size() : 0;
   if (meta.particle_count != particles) {

@@ -21,7 +21,9 @@ namespace pf::sim {
 //     "META"  str scene_hash | i64 step_count | f64 time_s | i32 nx | i32 ny |
 //             u64 particle_count
 //     "APPL"  the application blob (raw bytes)
-//     "FLUI"  i32 nx | i32 ny | f64 body_acceleration_x, _y | u64 n | n x f64 populations
+//     "FLUI"  i32 nx | i32 ny | i32 precision (0 float64, 1 float32) |
+//             f64 body_acceleration_x, _y | u64 n | n x f64 stored populations
+//             (FluidSolver::stored_populations: under float32, f_i - w_i, each a float32)
 //     "DRIV"  f64 drive_integral | f64 drive_acceleration | f64 last_bulk_velocity
 //     "PART"  (only with particles) f64 dem_time_s | i32 dem_substeps |
 //             u64 n | n x disk (i32 id, f64 x, y, vx, vy, angle, omega, radius, thickness,
@@ -34,7 +36,7 @@ namespace pf::sim {
 //     "STAT"  4 x (u64 n | n x f64): sum_vx, last_vx, times, swarm_vx
 //     "END "  length 8: u64 FNV-1a 64 of every byte before this section's tag; nothing after.
 //   str = u64 length | bytes.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
 
 // What a checkpoint says about itself, besides the engine state.
 struct CheckpointMeta {

@@ -126,7 +126,8 @@ Simulation::Simulation(const SimulationConfig& config)
              config.lattice.thickness_m),
       fluid_(fluid_cells_x(config),
              lattice_cells(config.pipe.diameter_m, config.lattice.dx_m),
-             collision_parameters(config, units_), fluid_boundary(config), config.fluid.streaming),
+             collision_parameters(config, units_), fluid_boundary(config), config.fluid.streaming,
+             config.fluid.precision),
       drive_(drive_parameters(config.drive, units_)),
       imb_(fluid_.nx(), fluid_.ny(), config.coupling, config.boundary_y),
       saltation_(config.particles.saltation_threshold_diameters) {
@@ -208,6 +209,9 @@ void Simulation::restore_state(SimulationState state) {
         << fluid_.nx() << " x " << fluid_.ny() << " lattice that holds " << populations;
     throw std::invalid_argument(msg.str());
   }
+  if (state.precision != fluid_.precision())
+    throw std::invalid_argument("restore_state: the populations were stored in another precision "
+                                "than this run's fluid.precision");
   const std::size_t disks = dem_ ? dem_->disks().size() : 0;
   if (state.disks.size() != disks) {
     std::ostringstream msg;
@@ -226,7 +230,7 @@ void Simulation::restore_state(SimulationState state) {
     restored.emplace(dem::DemSystem::restore(dem_parameters(config_), std::move(state.disks),
                                              std::move(state.contact_history), state.dem_time_s));
   }
-  fluid_.restore_post_collision_populations(std::move(state.populations));
+  fluid_.restore_stored_populations(std::move(state.populations));
   if (wall_model_) wall_model_->restore(state.row_relaxation);
   fluid_.set_row_relaxation(state.row_relaxation);
   fluid_.set_body_acceleration(state.body_acceleration_x, state.body_acceleration_y);

@@ -23,7 +23,8 @@ namespace pf::sim {
 // scratch, timers) is recomputed from this each step before it is read.
 struct SimulationState {
   long step_count = 0;
-  std::vector<double> populations;  // fluid().post_collision_populations(): 9 nx ny values
+  std::vector<double> populations;  // fluid().stored_populations(): 9 nx ny values
+  lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64;  // how they are stored
   double body_acceleration_x = 0;   // lattice units, as last set by the drive
   double body_acceleration_y = 0;
   double drive_integral = 0;  // BodyForceDrive controller memory

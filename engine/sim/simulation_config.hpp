@@ -45,6 +45,9 @@ struct FluidConfig {
   // How the kernel streams (same numbers either way): AA in one lattice, or
   // pull between two (bench/README.md has the measurement behind the default).
   lbm::StreamingScheme streaming = lbm::StreamingScheme::kAa;
+  // How the populations are stored (docs/method.md section 3): float64, or
+  // float32 shifted by the weights with float64 arithmetic.
+  lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64;
 };
 
 // What the fluid under a particle starts with. The profile alone (the study's

@@ -1,6 +1,11 @@
 // Mass conservation of the fused kernel with bounce-back walls, LES and forcing.
 // Reference: bounce-back and every collision here conserve sum f exactly, so
-// only round-off (~1e-16 per cell per step) may change the total.
+// only round-off (~1e-16 per cell per step) may change the total. Under
+// float32 storage the round-off is that of each stored f_i - w_i (2^-24 of
+// |f_i - w_i| <= ~1e-2, unbiased): a random walk of ~1e-9 per cell per step,
+// sqrt(steps / cells) ~ 1 times that on the relative total here; the bound
+// 1e-7 (one float32 epsilon) leaves two orders of margin and still catches a
+// systematic leak (a lost force or a wrong shift drifts by > 1e-5).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,13 +17,14 @@
 namespace pf::lbm {
 namespace {
 
-double relative_mass_drift(CollisionOperator op, double cs) {
+double relative_mass_drift(CollisionOperator op, double cs,
+                           PopulationPrecision precision = PopulationPrecision::kFloat64) {
   const int nx = 200, ny = 50;
   CollisionParameters p;
   p.op = op;
   p.tau0 = 0.5005;
   p.smagorinsky_constant = cs;
-  FluidSolver solver(nx, ny, p);
+  FluidSolver solver(nx, ny, p, BoundaryY::kWalls, StreamingScheme::kAa, precision);
   PowerLawProfile profile;
   profile.centreline_velocity = 0.03;
   profile.perturbation = 1e-2;
@@ -43,6 +49,13 @@ TEST(MassConservation, RegularizedLesWithWallsOver10000Steps) {
   const double drift = relative_mass_drift(CollisionOperator::kRegularized, 0.14);
   std::printf("Regularized+LES relative mass drift over 10000 steps: %.3e\n", drift);
   EXPECT_LT(drift, 1e-10);
+}
+
+TEST(MassConservation, Float32StorageRegularizedLesOver10000Steps) {
+  const double drift =
+      relative_mass_drift(CollisionOperator::kRegularized, 0.14, PopulationPrecision::kFloat32);
+  std::printf("float32 Regularized+LES relative mass drift over 10000 steps: %.3e\n", drift);
+  EXPECT_LT(drift, 1e-7);
 }
 
 TEST(StepTotals, MatchTheMacroscopicPass) {

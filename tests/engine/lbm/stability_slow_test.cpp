@@ -3,7 +3,8 @@
 // the power-law profile plus a seeded +-1e-3 V perturbation on u and v, no
 // drive, 100 000 steps (1 s). Pass: no blow-up and max|u| <= 1.05 U_max at
 // every step. Without the perturbation the flow stays one-dimensional and
-// every operator passes, which would prove nothing.
+// every operator passes, which would prove nothing. The same cases under
+// float32 storage (fluid.precision) must pass the same bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,6 +21,7 @@ struct StabilityCase {
   CollisionOperator op;
   double cs;
   double velocity_m_s;
+  PopulationPrecision precision = PopulationPrecision::kFloat64;
 };
 
 double worst_speed_ratio(const StabilityCase& c) {
@@ -27,7 +29,7 @@ double worst_speed_ratio(const StabilityCase& c) {
   p.op = c.op;
   p.tau0 = 3.0 * 1e-5 + 0.5;
   p.smagorinsky_constant = c.cs;
-  FluidSolver solver(500, 100, p);
+  FluidSolver solver(500, 100, p, BoundaryY::kWalls, StreamingScheme::kAa, c.precision);
   PowerLawProfile profile;
   profile.centreline_velocity = c.velocity_m_s * 1e-5 / 1e-3;
   profile.perturbation = 1e-3;
@@ -48,8 +50,9 @@ class SlowStudyStability : public ::testing::TestWithParam<StabilityCase> {};
 
 TEST_P(SlowStudyStability, HoldsWithinFivePercentOfTheInitialPeak) {
   const double worst = worst_speed_ratio(GetParam());
-  std::printf("op %d, C_s %.2f, V %.1f m/s: max|u| / U_max = %.4f\n",
-              static_cast<int>(GetParam().op), GetParam().cs, GetParam().velocity_m_s, worst);
+  std::printf("op %d, C_s %.2f, V %.1f m/s, %s: max|u| / U_max = %.4f\n",
+              static_cast<int>(GetParam().op), GetParam().cs, GetParam().velocity_m_s,
+              GetParam().precision == PopulationPrecision::kFloat32 ? "float32" : "float64", worst);
   EXPECT_LE(worst, 1.05);
 }
 
@@ -61,12 +64,20 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(StabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 1.0},
                       StabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 2.0},
                       StabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 3.0},
-                      StabilityCase{CollisionOperator::kBgk, 0.2, 3.0}),
+                      StabilityCase{CollisionOperator::kBgk, 0.2, 3.0},
+                      StabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 1.0,
+                                    PopulationPrecision::kFloat32},
+                      StabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 2.0,
+                                    PopulationPrecision::kFloat32},
+                      StabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 3.0,
+                                    PopulationPrecision::kFloat32},
+                      StabilityCase{CollisionOperator::kBgk, 0.2, 3.0, PopulationPrecision::kFloat32}),
     [](const ::testing::TestParamInfo<StabilityCase>& info) {
       const StabilityCase& c = info.param;
       return std::string(c.op == CollisionOperator::kBgk ? "Bgk" : "Regularized") + "Cs" +
              std::to_string(static_cast<int>(std::lround(c.cs * 100))) + "V" +
-             std::to_string(static_cast<int>(std::lround(c.velocity_m_s * 10)));
+             std::to_string(static_cast<int>(std::lround(c.velocity_m_s * 10))) +
+             (c.precision == PopulationPrecision::kFloat32 ? "Float32" : "");
     });
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Taylor-Green vortex on a periodic box: the kinetic energy of
 // u = U sin(kx) cos(ky), v = -U cos(kx) sin(ky) decays as exp(-4 nu k^2 t)
-// (Taylor & Green 1937). The fitted viscosity must match (tau - 1/2)/3 within 1%.
+// (Taylor & Green 1937). The fitted viscosity must match (tau - 1/2)/3 within 1%,
+// under float64 and float32 storage alike (float32 rounds the stored
+// f_i - w_i to ~1e-7 of themselves: far below 1% of the energy decay).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,13 +14,14 @@
 namespace pf::lbm {
 namespace {
 
-double fitted_viscosity(CollisionOperator op, double tau, double cs, double u0 = 0.01) {
+double fitted_viscosity(CollisionOperator op, double tau, double cs, double u0 = 0.01,
+                        PopulationPrecision precision = PopulationPrecision::kFloat64) {
   const int n = 64;
   CollisionParameters p;
   p.op = op;
   p.tau0 = tau;
   p.smagorinsky_constant = cs;
-  FluidSolver solver(n, n, p, BoundaryY::kPeriodic);
+  FluidSolver solver(n, n, p, BoundaryY::kPeriodic, StreamingScheme::kAa, precision);
   const double k = 2.0 * std::numbers::pi / n;
   const std::size_t cells = static_cast<std::size_t>(n) * n;
   std::vector<double> rho(cells), ux(cells), uy(cells);
@@ -58,6 +61,17 @@ TEST(TaylorGreen, RegularizedDecayGivesViscosity) {
   std::printf("Regularized: fitted nu %.6f, expected %.6f (%.3f%%)\n", nu, expected,
               100 * (nu / expected - 1));
   EXPECT_NEAR(nu / expected, 1.0, 0.01);
+}
+
+TEST(TaylorGreen, Float32StorageDecayGivesViscosity) {
+  const double tau = 0.8, expected = (tau - 0.5) / 3.0;
+  for (auto op : {CollisionOperator::kBgk, CollisionOperator::kRegularized}) {
+    const double nu = fitted_viscosity(op, tau, 0.0, 0.01, PopulationPrecision::kFloat32);
+    const double nu64 = fitted_viscosity(op, tau, 0.0, 0.01);
+    std::printf("float32, op %d: fitted nu %.8f, expected %.6f (%.3f%%), float64 %.8f\n",
+                static_cast<int>(op), nu, expected, 100 * (nu / expected - 1), nu64);
+    EXPECT_NEAR(nu / expected, 1.0, 0.01);
+  }
 }
 
 TEST(TaylorGreen, SmagorinskyAddsViscosity) {

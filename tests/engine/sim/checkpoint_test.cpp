@@ -151,6 +151,20 @@ class CheckpointTest : public ::testing::Test {
     return good;
   }
 
+  // A checkpoint after `steps` steps of config, resumed for as many, ends where
+  // `straight` (2 * steps straight steps) did, in every bit. Returns the checkpoint.
+  std::string expect_restart_is_bit_identical(const Simulation& straight,
+                                              const SimulationConfig& config, long steps) const {
+    const std::string file = write_good_checkpoint(config, steps);
+    CheckpointMeta meta;
+    meta.scene_hash = kSceneHash;
+    Simulation resumed(config);
+    restore_checkpoint(file, resumed, meta);
+    advance(resumed, steps);
+    expect_same_run(straight, resumed);
+    return file;
+  }
+
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = fs::temp_directory_path() /
@@ -236,14 +250,9 @@ TEST_F(CheckpointTest, OddStepAaCheckpointResumesBitIdenticalAndUnderThePullKern
   constexpr long kOdd = 51;
   Simulation straight(config);
   advance(straight, 2 * kOdd);
-  const std::string file = write_good_checkpoint(config, kOdd);
+  const std::string file = expect_restart_is_bit_identical(straight, config, kOdd);
   CheckpointMeta meta;
   meta.scene_hash = kSceneHash;
-
-  Simulation resumed(config);
-  restore_checkpoint(file, resumed, meta);
-  advance(resumed, kOdd);
-  expect_same_run(straight, resumed);
 
   SimulationConfig pull_config = config;
   pull_config.fluid.streaming = lbm::StreamingScheme::kPull;
@@ -256,6 +265,26 @@ TEST_F(CheckpointTest, OddStepAaCheckpointResumesBitIdenticalAndUnderThePullKern
   double worst = 0;
   for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
   EXPECT_LT(worst, 1e-12);
+}
+
+// Under float32 storage the checkpoint holds the stored f_i - w_i themselves
+// (each a float32), so the restart is bit for bit there too; a checkpoint is
+// refused by a scene of the other precision, with the key to change.
+TEST_F(CheckpointTest, Float32StorageResumesBitIdenticalAndRefusesTheOtherPrecision) {
+  SimulationConfig config = contact_row_scene();
+  config.fluid.precision = lbm::PopulationPrecision::kFloat32;
+  constexpr long kOdd = 51;
+  Simulation straight(config);
+  advance(straight, 2 * kOdd);
+  const std::string file = expect_restart_is_bit_identical(straight, config, kOdd);
+
+  EXPECT_NE(refusal(file, contact_row_scene(), kSceneHash)
+                .find("stores float32 populations, this scene asks for fluid.precision: float64"),
+            std::string::npos);
+  const std::string float64_file = write_good_checkpoint(contact_row_scene(), kOdd);
+  EXPECT_NE(refusal(float64_file, config, kSceneHash)
+                .find("stores float64 populations, this scene asks for fluid.precision: float32"),
+            std::string::npos);
 }
 
 TEST_F(CheckpointTest, MetaRoundTrips) {
@@ -314,7 +343,8 @@ TEST_F(CheckpointTest, ForeignTruncatedCorruptAndOtherVersionFilesAreRefused) {
   const std::string versioned = path("version.pfck");
   write_bytes(versioned, other_version);
   EXPECT_NE(refusal(versioned, config, kSceneHash)
-                .find("has format version 7, this pipeflow reads version 2"),
+                .find("has format version 7, this pipeflow reads version " +
+                      std::to_string(kCheckpointFormatVersion)),
             std::string::npos);
 
   std::string other_magic = bytes;
