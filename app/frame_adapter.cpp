@@ -1,6 +1,8 @@
 // Engine state -> render::FrameData in SI units (see frame_adapter.hpp).
 #include "app/frame_adapter.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "engine/diag/saltation_tracker.hpp"
@@ -44,6 +46,16 @@ const render::FrameData& FrameAdapter::frame(const sim::PipeSimulation& simulati
              simulation.time_s(), simulation.config().initial_flow.velocity_m_s);
   frame_.solid_fraction = {};
   frame_.particles.clear();
+  if (cross_section_x_m_) {
+    const int planes = simulation.fluid().slab().global_planes;
+    const double length_m = planes * simulation.units().dx_m();
+    const double x_m = *cross_section_x_m_ >= 0 ? *cross_section_x_m_ : 0.5 * length_m;
+    const int x = std::clamp(static_cast<int>(x_m / simulation.units().dx_m()), 0, planes - 1);
+    lbm::pipe_cross_section(simulation.fluid(), whole, x, frame_.cross_section_m_s);
+    for (double& v : frame_.cross_section_m_s) v = simulation.units().velocity_to_si(v);
+    frame_.cross_section_n = simulation.fluid().n() - 2;
+    frame_.cross_section_x_m = (x + 0.5) * simulation.units().dx_m();
+  }
   return frame_;
 }
 

@@ -2,6 +2,8 @@
 // interval (the Catalyst-adaptor role: the engine never sees the renderer).
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "engine/sim/pipe_simulation.hpp"
@@ -20,6 +22,9 @@ class FrameAdapter {
   // of `whole`, the whole pipe's fields (PipeSimulation::whole_macroscopic()).
   const render::FrameData& frame(const sim::PipeSimulation& simulation,
                                  const lbm::PipeMacroscopic& whole);
+  // Pipe frames then carry the cross-section at x_m along the pipe (negative: mid-length), for
+  // the renderer's inset (output.cross_section_inset).
+  void add_cross_section(double x_m) { cross_section_x_m_ = x_m; }
   // The whole 3D field of a pipe run, for the .vti files (x along the axis).
   const render::VolumeData& volume(const sim::PipeSimulation& simulation,
                                    const lbm::PipeMacroscopic& whole);
@@ -31,6 +36,7 @@ class FrameAdapter {
   void fill_initial_profile(const sim::Simulation& simulation);
 
   std::string scene_name_;
+  std::optional<double> cross_section_x_m_;
   std::vector<double> ux_m_s_, uy_m_s_, density_kg_m3_;
   lbm::MacroscopicFields plane_;
   std::vector<double> uz_m_s_, solid_;

@@ -99,6 +99,7 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
     std::optional<FlowRecorder> flow;
     if (first) flow.emplace(out_dir + "/flow.csv", request.resume);
     FrameAdapter adapter(scene.name);
+    if (o.render.cross_section_inset) adapter.add_cross_section(o.render.cross_section_x_m);
     // The films and the mid-plane .vti as in 2D; with output.vtk also the whole 3D field.
     // A resumed run continues the frame numbering in a new video segment, as in 2D.
     const bool pictures = o.png_frames || o.video || o.vtk;

@@ -126,6 +126,7 @@ nlohmann::json scene_to_json(const Scene& s) {
                  {"particle_colour",
                   render::particle_colouring_names()[static_cast<int>(o.render.particle_colouring)]},
                  {"particle_colour_map", o.render.particle_colour_map},
+                 {"cross_section_inset", o.render.cross_section_inset},
                  {"plot_bead_velocity", o.render.plot_bead_velocity},
                  {"plot_bulk_velocity", o.render.plot_bulk_velocity},
                  {"plot_lift", o.render.plot_lift},
@@ -139,6 +140,8 @@ nlohmann::json scene_to_json(const Scene& s) {
                  {"bit_rate", o.video_options.bit_rate}};
   // Unset (mid-length) is no value the schema accepts, so it is left out.
   if (o.render.profile_x_m >= 0) j["output"]["profile_x_m"] = o.render.profile_x_m;
+  if (o.render.cross_section_x_m >= 0)
+    j["output"]["cross_section_x_m"] = o.render.cross_section_x_m;
   return j;
 }
 

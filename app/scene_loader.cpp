@@ -270,6 +270,9 @@ void read_output(MapReader r, OutputSettings& o) {
   v.particle_colour_map = maps[r.choice("particle_colour_map", maps,
                                         static_cast<int>(current_particle_map - maps.begin()))];
   read_teaching_overlays(r, v);
+  v.cross_section_inset = r.boolean("cross_section_inset", v.cross_section_inset);
+  v.cross_section_x_m =
+      r.number("cross_section_x_m", v.cross_section_x_m, non_negative("m, along the pipe"));
   o.video_options.fps = static_cast<int>(r.integer("fps", o.video_options.fps, 1, 240));
   o.video_options.bit_rate = r.number("bit_rate", o.video_options.bit_rate, positive("bits/s"));
 }
@@ -351,6 +354,10 @@ void check_consistency(MapReader& root, const Scene& s) {
   if (!(s.output.interval_s >= dt))
     root.problem("output", fmt::format("output.interval_s = {} is shorter than one step ({} s)",
                                        s.output.interval_s, dt));
+  if (s.output.render.cross_section_x_m > c.pipe.length_m)
+    root.problem("output", fmt::format("output.cross_section_x_m = {} m lies beyond the pipe's "
+                                       "length of {} m", s.output.render.cross_section_x_m,
+                                       c.pipe.length_m));
   if (s.output.render.profile_x_m > c.pipe.length_m)
     root.problem("output", fmt::format("output.profile_x_m = {} m lies beyond the pipe's length "
                                        "of {} m", s.output.render.profile_x_m, c.pipe.length_m));

@@ -37,6 +37,11 @@ struct FrameData {
   // NaN when not known, and a reference profile u(y) on the rows j (size ny, or empty), e.g. the
   // initial power law, drawn against the frame's own u(y) in the inset.
   double bulk_velocity_m_s = NAN;
+  // A 3D run's cross-section (optional): the speed on n x n cells across the pipe at x =
+  // cross_section_x_m, index row * n + column (row upwards, column across), NaN outside the wall.
+  int cross_section_n = 0;
+  std::vector<double> cross_section_m_s;
+  double cross_section_x_m = 0;
   std::vector<double> reference_profile_m_s;
   std::string reference_profile_name;
 

@@ -35,6 +35,7 @@
 #include <string>
 
 #include "render/colour_map.hpp"
+#include "render/cross_section_inset.hpp"
 #include "render/particle_colouring.hpp"
 #include "render/frame_labels.hpp"
 #include "render/live_plots.hpp"
@@ -88,6 +89,7 @@ struct FrameRenderer::Impl {
   vtkNew<vtkRenderer> overlay_renderer;  // labels over everything (keeps the colour buffer)
   std::unique_ptr<LivePlots> plots;      // only when a plot or the inset is on
   std::unique_ptr<FrameLabels> labels;   // only when a label (or the inset's line) is on
+  std::unique_ptr<CrossSectionInset> section;  // only with options.cross_section_inset
 
   vtkNew<vtkLookupTable> lut;
   // Speed on the cell centres plus one ghost ring (periodic in x, copied in y), so that the bands
@@ -266,6 +268,7 @@ struct FrameRenderer::Impl {
     frame_renderer->AddActor2D(title);
 
     if (options.any_plot()) plots = std::make_unique<LivePlots>(options, frame_renderer);
+    if (options.cross_section_inset) section = std::make_unique<CrossSectionInset>(window, lut);
     if (options.bead_numbers || options.saltation_markers || options.scale_bar ||
         options.time_label || options.profile_inset) {
       overlay_renderer->SetPreserveColorBuffer(1);  // drawn over the frame, not instead of it
@@ -328,8 +331,13 @@ struct FrameRenderer::Impl {
     particle_bar->SetPosition(double(w - bar_px - particle_bar_px + 4) / w, (strip_px + 0.04 * h) / total);
     particle_bar->SetPosition2(double(particle_bar_px - 8) / w, (h - title_px - 0.06 * h) / total);
     particle_bar->SetBarRatio(0.3);
-    avail_w = w - bar_px - particle_bar_px - 4;
     avail_h = h - title_px;
+    // The cross-section's square, between the pipe and the colour bars.
+    const int section_px = options.cross_section_inset ? avail_h : 0;
+    avail_w = w - bar_px - particle_bar_px - section_px - 4;
+    if (section)
+      section->place(double(avail_w) / w, strip_px / total, double(avail_w + section_px) / w,
+                     (strip_px + avail_h) / total, label_px);
   }
   int avail_w = 0, avail_h = 0, strip_px = 0;
   double pipe_x0_px = 0, pipe_y0_px = 0;  // where (0, 0) m lands, OpenGL pixels from bottom-left
@@ -544,6 +552,7 @@ struct FrameRenderer::Impl {
     update_field(f);
     update_particles(f);
     update_trails(f);
+    if (section) section->update(f);
     if (plots || labels) history.record(f);
     if (plots) plots->update(history, f, range(f).second);
     if (labels) labels->update(f, {pipe_x0_px, pipe_y0_px, pixels_per_m});

@@ -78,6 +78,11 @@ struct RenderOptions {
   bool scale_bar = false;
   bool time_label = false;
 
+  // A 3D run's cross-section beside the mid-plane, at cross_section_x_m along the pipe
+  // (negative: mid-length), in the bands' colours; frames without one (2D runs) ignore it.
+  bool cross_section_inset = false;
+  double cross_section_x_m = -1;
+
   bool any_plot() const { return plot_bead_velocity || plot_bulk_velocity || plot_lift || profile_inset; }
   int frame_height() const { return height + (any_plot() ? plot_height : 0); }
 };

@@ -1,6 +1,9 @@
 // The axial mid-plane (see pipe_mid_plane.hpp).
 #include "engine/lbm/pipe_mid_plane.hpp"
 
+#include <cmath>
+#include <vector>
+
 namespace pf::lbm {
 
 void axial_mid_plane(const PipeFluidSolver& solver, const PipeMacroscopic& fields,
@@ -26,6 +29,22 @@ void axial_mid_plane(const PipeFluidSolver& solver, const PipeMacroscopic& field
         plane.ux[p] += fields.ux[c] / layers;
         plane.uy[p] += fields.uy[c] / layers;
       }
+    }
+  }
+}
+
+void pipe_cross_section(const PipeFluidSolver& solver, const PipeMacroscopic& fields, int x,
+                        std::vector<double>& speed) {
+  const int n = solver.n(), side = n - 2;
+  const std::size_t nx = fields.rho.size() / (std::size_t(n) * n);
+  speed.assign(std::size_t(side) * side, std::nan(""));
+  for (int j = 1; j <= side; ++j) {
+    for (int k = 1; k <= side; ++k) {
+      if (!solver.is_fluid(j, k)) continue;
+      const std::size_t c = (std::size_t(k) * n + j) * nx + std::size_t(x);
+      speed[std::size_t(j - 1) * side + (k - 1)] =
+          std::sqrt(fields.ux[c] * fields.ux[c] + fields.uy[c] * fields.uy[c] +
+                    fields.uz[c] * fields.uz[c]);
     }
   }
 }

@@ -15,4 +15,10 @@ namespace pf::lbm {
 void axial_mid_plane(const PipeFluidSolver& solver, const PipeMacroscopic& fields,
                      MacroscopicFields& plane);
 
+// The cross-section at plane x of `fields` (all of a pipe's x-planes): the speed |u| on its
+// (n - 2) x (n - 2) cells between the solid layers, index row * (n - 2) + column (row j - 1 of
+// the lattice upwards, column k - 1 across), NaN where the cell lies outside the wall.
+void pipe_cross_section(const PipeFluidSolver& solver, const PipeMacroscopic& fields, int x,
+                        std::vector<double>& speed);
+
 }  // namespace pf::lbm
