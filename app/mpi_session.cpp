@@ -4,11 +4,28 @@
 #include <mpi.h>
 
 #include <cstdlib>
+#include <initializer_list>
 
 namespace pf::app {
 
 bool MpiSession::launched_by_mpirun() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+}
+
+namespace {
+int integer_variable(std::initializer_list<const char*> names, int fallback) {
+  for (const char* name : names)
+    if (const char* value = std::getenv(name)) return std::atoi(value);
+  return fallback;
+}
+}  // namespace
+
+int MpiSession::environment_size() {
+  return integer_variable({"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}, 1);
+}
+
+int MpiSession::environment_rank() {
+  return integer_variable({"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"}, 0);
 }
 
 bool MpiSession::initialized() {

@@ -18,6 +18,10 @@ class MpiSession {
   int max_over_ranks(int value) const;
 
   static bool launched_by_mpirun();
+  // The job's size and this process's rank as mpirun's environment gives them, without
+  // initialising MPI (1 and 0 outside mpirun).
+  static int environment_size();
+  static int environment_rank();
   // MPI is already initialised in this process (by an enclosing session).
   static bool initialized();
 

@@ -17,6 +17,7 @@
 #include "app/atomic_file.hpp"
 #include "app/drawing.hpp"
 #include "app/frame_adapter.hpp"
+#include "app/mpi_session.hpp"
 #include "app/pipe_run.hpp"
 #include "app/progress_reporter.hpp"
 #include "app/run_recorders.hpp"
@@ -118,6 +119,18 @@ int run_command(const RunRequest& request) {
     }
   } catch (const SceneError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  }
+  // Under mpirun every rank would run the whole 2D case and write the same files at once (a
+  // sweep's ranks run their cases in-process, with MPI initialised, and pass).
+  if (scene.simulation.geometry != sim::Geometry::kPipe3d && !MpiSession::initialized() &&
+      MpiSession::environment_size() > 1) {
+    if (MpiSession::environment_rank() == 0)
+      fmt::print(stderr,
+                 "error: {}: a channel2d scene runs in one process; under mpirun only "
+                 "geometry: pipe3d is split over ranks (or spread a sweep's cases: mpirun "
+                 "pipeflow sweep)\n",
+                 scene.file);
     return kExitBadInput;
   }
   if (scene.run.threads > 0) omp_set_num_threads(scene.run.threads);

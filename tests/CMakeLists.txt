@@ -11,7 +11,14 @@ function(pf_add_gtest name label)
   target_compile_definitions(${name} PRIVATE
     PIPEFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PIPEFLOW_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # A fresh build has no timings yet: slow tests first, so that the longest of them (minutes)
+  # do not start last and run alone at the end of `ctest -j`.
+  if(label STREQUAL "slow")
+    set(cost 1000)
+  else()
+    set(cost 1)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${cost} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 function(pf_test_suite name dir)
@@ -56,7 +63,7 @@ if(TARGET pipeflow)
   add_test(NAME StudyQuickAll
     COMMAND bash -c "rm -rf '${PF_STUDY_QUICK_DIR}' && '$<TARGET_FILE:pipeflow>' study all --quick --quiet --out '${PF_STUDY_QUICK_DIR}' && '$<TARGET_FILE:pipeflow>' study dense-bed --quick --quiet --out '${PF_STUDY_QUICK_DIR}' && for s in validation flow-sweep diameter-sweep saltation-table critical-velocity velocity-curves stable-velocity dense-bed; do test -s '${PF_STUDY_QUICK_DIR}'/$s/report.md || { echo missing $s/report.md; exit 1; }; done && ! grep -l missing '${PF_STUDY_QUICK_DIR}'/*/report.md"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(StudyQuickAll PROPERTIES LABELS slow TIMEOUT 1200)
+  set_tests_properties(StudyQuickAll PROPERTIES LABELS slow TIMEOUT 1200 COST 1000)
 endif()
 
 # No tracked file may point outside the repository (issue 12): the project stands on its own.

@@ -55,8 +55,10 @@ TEST(CliPipe3d, MpirunTwoRanksWritesTheSameOutputs) {
 TEST(CliPipe3d, RunInterruptedOnTwoRanksResumesOnOneToTheSameFlowCsv) {
   const std::string scene = write_temp_file("resume_pipe3d.yaml", kSmallPipe);
   const std::string straight = scene + ".straight", stopped = scene + ".stopped";
+  // 30 000 steps (a few seconds), so that the interrupt after the first rows always comes
+  // mid-run: with 3000 the run could end before mpirun passed the signal on.
   const std::string settings =
-      " --quiet --set initial_flow.perturbation=0.05 --set run.threads=1 --set run.duration_s=0.3";
+      " --quiet --set initial_flow.perturbation=0.05 --set run.threads=1 --set run.duration_s=3";
   std::filesystem::remove_all(straight);
   std::filesystem::remove_all(stopped);
   ASSERT_EQ(run_pipeflow("run " + scene + settings + " --out " + straight).exit_code, 0);
@@ -64,7 +66,7 @@ TEST(CliPipe3d, RunInterruptedOnTwoRanksResumesOnOneToTheSameFlowCsv) {
       "mpirun",
       {"--allow-run-as-root", "--oversubscribe", "-np", "2", testing::pipeflow_binary(), "run",
        scene, "--quiet", "--set", "initial_flow.perturbation=0.05", "--set", "run.threads=1",
-       "--set", "run.duration_s=0.3", "--out", stopped},
+       "--set", "run.duration_s=3", "--out", stopped},
       stopped + "/flow.csv", 20);
   EXPECT_NE(stop, 0);
   ASSERT_TRUE(std::filesystem::exists(stopped + "/checkpoint.pfck"));
@@ -74,8 +76,24 @@ TEST(CliPipe3d, RunInterruptedOnTwoRanksResumesOnOneToTheSameFlowCsv) {
   EXPECT_TRUE(read_text(stopped + "/flow.csv") == read_text(straight + "/flow.csv"));
   const auto summary = nlohmann::json::parse(read_text(stopped + "/summary.json"));
   EXPECT_EQ(summary["status"], "completed");
-  EXPECT_EQ(summary["steps"], 3000);
+  EXPECT_EQ(summary["steps"], 30000);
   EXPECT_FALSE(std::filesystem::exists(stopped + "/checkpoint.pfck"));
+}
+
+// A 2D scene under mpirun would be run whole by every rank, each writing the same files: it is
+// refused with one line, and nothing is written.
+TEST(CliPipe3d, MpirunOfAChannelSceneIsRefused) {
+  const std::string scene =
+      write_temp_file("mpi_channel.yaml", "pipe: {length_m: 0.06, diameter_m: 0.02}\n");
+  const std::string out = scene + ".run";
+  std::filesystem::remove_all(out);
+  const std::string command = "mpirun --allow-run-as-root --oversubscribe -np 2 " +
+                              testing::pipeflow_binary() + " run " + scene + " --quiet --out " +
+                              out + " > " + scene + ".log 2>&1";
+  EXPECT_NE(std::system(command.c_str()), 0) << command;
+  const std::string log = read_text(scene + ".log");
+  EXPECT_NE(log.find("a channel2d scene runs in one process"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(out + "/summary.json"));
 }
 
 }  // namespace
