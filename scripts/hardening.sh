@@ -48,9 +48,12 @@ run_asan() {
   stamp "configuring build-asan/ (preset asan: -fsanitize=address,undefined -O1 -g1)"
   cmake --preset asan >/dev/null
   # Only the quick test executables (and what they depend on: pipeflow, the SIGINT helper);
-  # the *_slow and *_long suites are not built, and ctest -L quick does not ask for them.
+  # the *_slow and *_long suites are not built, and ctest -L quick does not ask for them. Nor
+  # is test_render: the renderer's own code runs under ASan in the command-line tests (frames,
+  # videos, charts), and its ~100 image tests spend their time in the uninstrumented VTK and
+  # OSMesa (about 2 minutes of CI).
   mapfile -t targets < <(ninja -C build-asan -t targets all |
-    sed -n 's/^\(test_[A-Za-z0-9_]*\): phony$/\1/p' | grep -v -e '_slow$' -e '_long$' | sort -u)
+    sed -n 's/^\(test_[A-Za-z0-9_]*\): phony$/\1/p' | grep -v -e '_slow$' -e '_long$' -e '^test_render$' | sort -u)
   [ ${#targets[@]} -gt 0 ] || { echo "no test targets found in build-asan" >&2; exit 1; }
   stamp "building ${targets[*]}"
   cmake --build build-asan -j"$jobs" --target "${targets[@]}"
@@ -61,8 +64,11 @@ run_asan() {
 run_headless() {
   # Only the pipeflow target: the engine, the app and the null drawing seam, no renderer.
   stamp "configuring build-headless/ (PIPEFLOW_WITH_RENDER=OFF)"
-  cmake -S . -B build-headless -DCMAKE_BUILD_TYPE=Release -DPIPEFLOW_WERROR=ON \
-    -DPIPEFLOW_WITH_RENDER=OFF -DPIPEFLOW_BUILD_TESTS=OFF -DPIPEFLOW_BUILD_BENCH=OFF >/dev/null
+  # -O1: this build proves that the project compiles and runs without the renderer; its speed
+  # does not matter, and -O3 -march=native took three minutes of CI here.
+  cmake -S . -B build-headless -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
+    -DPIPEFLOW_WERROR=ON -DPIPEFLOW_WITH_RENDER=OFF -DPIPEFLOW_BUILD_TESTS=OFF \
+    -DPIPEFLOW_BUILD_BENCH=OFF >/dev/null
   stamp "building the headless pipeflow"
   cmake --build build-headless -j"$jobs" --target pipeflow
   local pipeflow=build-headless/app/pipeflow out=build-headless/run-check
