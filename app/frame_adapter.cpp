@@ -2,6 +2,7 @@
 #include "app/frame_adapter.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -45,7 +46,12 @@ const render::FrameData& FrameAdapter::frame(const sim::PipeSimulation& simulati
              simulation.fluid().n() - 2,
              simulation.time_s(), simulation.config().initial_flow.velocity_m_s);
   frame_.solid_fraction = {};
-  frame_.particles.clear();
+  frame_.bulk_velocity_m_s = simulation.units().velocity_to_si(simulation.last_bulk_velocity());
+  // The plane's rows start one cell above the lattice's (its solid layer), and its normal is z
+  // through the axis: each sphere is drawn whole where it projects onto the plane (the view
+  // through a clear pipe), z_m saying how far in front of or behind the plane it is.
+  const double dx = simulation.units().dx_m();
+  fill_spheres(simulation, {0, dx, 0.5 * simulation.fluid().n() * dx}, frame_.particles);
   if (cross_section_x_m_) {
     const int planes = simulation.fluid().slab().global_planes;
     const double length_m = planes * simulation.units().dx_m();
@@ -77,9 +83,40 @@ const render::VolumeData& FrameAdapter::volume(const sim::PipeSimulation& simula
     const std::size_t row = c / static_cast<std::size_t>(nx);
     solid_[c] = fluid.is_fluid(static_cast<int>(row % fluid.n()), static_cast<int>(row / fluid.n())) ? 0.0 : 1.0;
   }
+  fill_spheres(simulation, {0, 0, 0}, volume_particles_);
   volume_ = {simulation.time_s(), nx, fluid.n(), fluid.n(), u.dx_m(),
-             ux_m_s_, uy_m_s_, uz_m_s_, density_kg_m3_, solid_};
+             ux_m_s_, uy_m_s_, uz_m_s_, density_kg_m3_, solid_, volume_particles_};
   return volume_;
+}
+
+void FrameAdapter::fill_spheres(const sim::PipeSimulation& simulation,
+                                const Eigen::Vector3d& origin_m,
+                                std::vector<render::ParticleGlyph>& glyphs) {
+  glyphs.clear();
+  const dem::SphereSystem* dem = simulation.spheres();
+  if (!dem) return;
+  const diag::SaltationTracker& saltation = simulation.saltation();
+  const auto& records = saltation.records();
+  const auto spheres = dem->spheres();
+  const double length_m = simulation.fluid().slab().global_planes * simulation.units().dx_m();
+  for (std::size_t k = 0; k < spheres.size(); ++k) {
+    const dem::Sphere& s = spheres[k];
+    const Eigen::Vector3d p = s.position_m - origin_m;
+    render::ParticleGlyph g;
+    g.id = s.id;
+    g.x_m = p.x() - length_m * std::floor(p.x() / length_m);
+    g.y_m = p.y();
+    g.z_m = p.z();
+    g.radius_m = s.radius_m;
+    g.saltation_order = k < records.size() ? records[k].order : 0;
+    g.vx_m_s = s.velocity_m_s.x();
+    g.vy_m_s = s.velocity_m_s.y();
+    g.vz_m_s = s.velocity_m_s.z();
+    g.lift_m = saltation.lift_m(s);
+    g.first_saltation_time_s = k < records.size() ? records[k].first_saltation_time_s : -1;
+    g.saltating_now = saltation.saltating_now(s);
+    glyphs.push_back(g);
+  }
 }
 
 const render::FrameData& FrameAdapter::frame(sim::Simulation& simulation) {

@@ -34,12 +34,17 @@ class FrameAdapter {
   void fill_fluid(const lbm::MacroscopicFields& m, const UnitConverter& u, int nx, int ny,
                   double time_s, double flow_velocity_m_s);
   void fill_initial_profile(const sim::Simulation& simulation);
+  // The pipe's spheres as glyphs, positions relative to origin_m in the lattice's frame and x
+  // wrapped into the pipe's period; empty without spheres.
+  static void fill_spheres(const sim::PipeSimulation& simulation, const Eigen::Vector3d& origin_m,
+                           std::vector<render::ParticleGlyph>& glyphs);
 
   std::string scene_name_;
   std::optional<double> cross_section_x_m_;
   std::vector<double> ux_m_s_, uy_m_s_, density_kg_m3_;
   lbm::MacroscopicFields plane_;
   std::vector<double> uz_m_s_, solid_;
+  std::vector<render::ParticleGlyph> volume_particles_;
   render::VolumeData volume_;
   render::FrameData frame_;
 };

@@ -19,6 +19,9 @@ struct ParticleGlyph {
   double lift_m = 0;                // lowest point above the bottom wall (the live lift plot)
   double first_saltation_time_s = -1;  // -1: not saltated (yet); the saltation marker's time
   bool saltating_now = false;  // its lowest point above the saltation height at this instant
+  // A 3D run: the centre's offset from the drawn plane along the plane's normal (a frame of the
+  // pipe's mid-plane: across the pipe from its axis), and the velocity along it. 0 in 2D.
+  double z_m = 0, vz_m_s = 0;
 };
 
 // The fluid on an nx x ny lattice: cell (i,j) centre at ((i+0.5)dx, (j+0.5)dx), walls at y = 0 and

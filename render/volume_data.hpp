@@ -5,6 +5,8 @@
 #include <span>
 #include <string>
 
+#include "render/frame_data.hpp"
+
 namespace pf::render {
 
 // nx x ny x nz cells of size dx, origin 0; arrays indexed (k * ny + j) * nx + i, SI units.
@@ -15,6 +17,8 @@ struct VolumeData {
   std::span<const double> ux_m_s, uy_m_s, uz_m_s;
   std::span<const double> density_kg_m3;  // optional (may be empty)
   std::span<const double> solid;          // optional: 1 in solid cells, 0 in fluid
+  // The particles in the volume's frame (x, y, z_m from its origin; the full radius); optional.
+  std::span<const ParticleGlyph> particles;
 };
 
 }  // namespace pf::render

@@ -95,7 +95,7 @@ void write_vti(const FrameData& f, const std::filesystem::path& path) {
   finish_write(writer.Get(), path);
 }
 
-void write_vtp(const FrameData& f, const std::filesystem::path& path) {
+void write_vtp(std::span<const ParticleGlyph> particles, const std::filesystem::path& path) {
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> verts;
   vtkNew<vtkIntArray> id, order;
@@ -105,13 +105,13 @@ void write_vtp(const FrameData& f, const std::filesystem::path& path) {
   radius->SetName("radius");
   velocity->SetName("velocity");
   velocity->SetNumberOfComponents(3);
-  for (const ParticleGlyph& p : f.particles) {
+  for (const ParticleGlyph& p : particles) {
     verts->InsertNextCell(1);
-    verts->InsertCellPoint(points->InsertNextPoint(p.x_m, p.y_m, 0));
+    verts->InsertCellPoint(points->InsertNextPoint(p.x_m, p.y_m, p.z_m));
     id->InsertNextValue(p.id);
     order->InsertNextValue(p.saltation_order);
     radius->InsertNextValue(p.radius_m);
-    velocity->InsertNextTuple3(p.vx_m_s, p.vy_m_s, 0);
+    velocity->InsertNextTuple3(p.vx_m_s, p.vy_m_s, p.vz_m_s);
   }
   vtkNew<vtkPolyData> poly;
   poly->SetPoints(points);
@@ -158,7 +158,7 @@ void VtkDataWriter::write(const FrameData& frame) {
   const std::string fluid = scene_name_ + "_fluid_" + index + ".vti";
   const std::string parts = scene_name_ + "_particles_" + index + ".vtp";
   write_vti(frame, directory_ / fluid);
-  write_vtp(frame, directory_ / parts);
+  write_vtp(frame.particles, directory_ / parts);
   entries_.push_back({frame.time_s, 0, fluid});
   entries_.push_back({frame.time_s, 1, parts});
   write_pvd(pvd_path(), entries_);
@@ -187,9 +187,15 @@ VolumeSeriesWriter::VolumeSeriesWriter(std::filesystem::path directory, std::str
 }
 
 void VolumeSeriesWriter::write(const VolumeData& volume) {
-  const std::string file = scene_name_ + "_volume_" + record_index(frames_) + ".vti";
+  const std::string index = record_index(frames_);
+  const std::string file = scene_name_ + "_volume_" + index + ".vti";
   write_volume_vti(volume, directory_ / file);
   entries_.push_back({volume.time_s, 0, file});
+  if (!volume.particles.empty()) {
+    const std::string parts = scene_name_ + "_volume_particles_" + index + ".vtp";
+    write_vtp(volume.particles, directory_ / parts);
+    entries_.push_back({volume.time_s, 1, parts});
+  }
   write_pvd(pvd_path(), entries_);
   ++frames_;
 }

@@ -13,9 +13,9 @@ namespace pf::render {
 // Fluid as cell data on an image of nx x ny cells (spacing dx, origin 0): "velocity" (m/s, 3
 // components, z = 0), "speed" (m/s), and "density" (kg/m^3) and "solid_fraction" when given.
 void write_vti(const FrameData& frame, const std::filesystem::path& path);
-// Particles as vertices at their centres with point data "id", "radius" (m), "saltation_order"
-// and "velocity" (m/s, 3 components).
-void write_vtp(const FrameData& frame, const std::filesystem::path& path);
+// Particles as vertices at their centres (x, y, z_m) with point data "id", "radius" (m),
+// "saltation_order" and "velocity" (m/s, 3 components).
+void write_vtp(std::span<const ParticleGlyph> particles, const std::filesystem::path& path);
 
 struct PvdEntry {
   double time_s;
@@ -45,7 +45,8 @@ class VtkDataWriter {
 // components), "speed", and "density" and "solid" when given.
 void write_volume_vti(const VolumeData& volume, const std::filesystem::path& path);
 
-// One <scene>_volume_000123.vti per record in directory and <scene>_volume.pvd rewritten after each.
+// One <scene>_volume_000123.vti per record in directory, with <scene>_volume_particles_000123.vtp
+// when the volume has particles, and <scene>_volume.pvd rewritten after each.
 class VolumeSeriesWriter {
  public:
   VolumeSeriesWriter(std::filesystem::path directory, std::string scene_name);
