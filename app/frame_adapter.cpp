@@ -46,6 +46,7 @@ const render::FrameData& FrameAdapter::frame(const sim::PipeSimulation& simulati
              simulation.fluid().n() - 2,
              simulation.time_s(), simulation.config().initial_flow.velocity_m_s);
   frame_.solid_fraction = {};
+  frame_.pipe_diameter_m = simulation.config().pipe.diameter_m;
   frame_.bulk_velocity_m_s = simulation.units().velocity_to_si(simulation.last_bulk_velocity());
   // The plane's rows start one cell above the lattice's (its solid layer), and its normal is z
   // through the axis: each sphere is drawn whole where it projects onto the plane (the view

@@ -127,6 +127,8 @@ nlohmann::json scene_to_json(const Scene& s) {
                   render::particle_colouring_names()[static_cast<int>(o.render.particle_colouring)]},
                  {"particle_colour_map", o.render.particle_colour_map},
                  {"cross_section_inset", o.render.cross_section_inset},
+                 {"perspective_view", o.render.perspective_view},
+                 {"perspective_height", o.render.perspective_height},
                  {"plot_bead_velocity", o.render.plot_bead_velocity},
                  {"plot_bulk_velocity", o.render.plot_bulk_velocity},
                  {"plot_lift", o.render.plot_lift},

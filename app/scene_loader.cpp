@@ -239,7 +239,7 @@ void read_teaching_overlays(MapReader& r, render::RenderOptions& v) {
   v.time_label = r.boolean("time_label", v.time_label);
 }
 
-void read_output(MapReader r, OutputSettings& o) {
+void read_output(MapReader r, OutputSettings& o, sim::Geometry geometry) {
   o.interval_s = r.number("interval_s", o.interval_s, positive("s"));
   o.png_frames = r.boolean("png_frames", o.png_frames);
   o.video = r.boolean("video", o.video);
@@ -269,6 +269,12 @@ void read_output(MapReader r, OutputSettings& o) {
   v.cross_section_inset = r.boolean("cross_section_inset", v.cross_section_inset);
   v.cross_section_x_m =
       r.number("cross_section_x_m", v.cross_section_x_m, non_negative("m, along the pipe"));
+  v.perspective_view = r.boolean("perspective_view", v.perspective_view);
+  if (v.perspective_view && geometry != sim::Geometry::kPipe3d)
+    r.problem("perspective_view",
+              "a perspective of the spheres in the round pipe needs geometry: pipe3d (expected false)");
+  v.perspective_height =
+      static_cast<int>(r.integer("perspective_height", v.perspective_height, 64, 8192));
   o.video_options.fps = static_cast<int>(r.integer("fps", o.video_options.fps, 1, 240));
   o.video_options.bit_rate = r.number("bit_rate", o.video_options.bit_rate, positive("bits/s"));
 }
@@ -389,7 +395,7 @@ Scene read_scene(YAML::Node root, const std::string& file, const std::vector<Sce
       scene.run.duration_s = run.number("duration_s", scene.run.duration_s, positive("s"));
       scene.run.threads = static_cast<int>(run.integer("threads", scene.run.threads, 0, 1024));
     }
-    read_output(r.section("output"), scene.output);
+    read_output(r.section("output"), scene.output, scene.simulation.geometry);
     scene.output.render.plot_time_max_s = scene.run.duration_s;  // the plots' time axis
     if (problems.empty()) check_consistency(r, scene);
   }

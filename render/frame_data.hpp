@@ -42,6 +42,8 @@ struct FrameData {
   double bulk_velocity_m_s = NAN;
   // A 3D run's cross-section (optional): the speed on n x n cells across the pipe at x =
   // cross_section_x_m, index row * n + column (row upwards, column across), NaN outside the wall.
+  // A 3D run's round pipe (0: the 2D channel): its diameter, the axis at height_m() / 2.
+  double pipe_diameter_m = 0;
   int cross_section_n = 0;
   std::vector<double> cross_section_m_s;
   double cross_section_x_m = 0;

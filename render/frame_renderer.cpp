@@ -36,6 +36,7 @@
 
 #include "render/colour_map.hpp"
 #include "render/cross_section_inset.hpp"
+#include "render/pipe_perspective.hpp"
 #include "render/particle_colouring.hpp"
 #include "render/frame_labels.hpp"
 #include "render/live_plots.hpp"
@@ -90,6 +91,8 @@ struct FrameRenderer::Impl {
   std::unique_ptr<LivePlots> plots;      // only when a plot or the inset is on
   std::unique_ptr<FrameLabels> labels;   // only when a label (or the inset's line) is on
   std::unique_ptr<CrossSectionInset> section;  // only with options.cross_section_inset
+  std::unique_ptr<PipePerspective> perspective;  // only with options.perspective_view
+  std::vector<Rgb> particle_rgb;                 // this frame's particle colours, in order
 
   vtkNew<vtkLookupTable> lut;
   // Speed on the cell centres plus one ghost ring (periodic in x, copied in y), so that the bands
@@ -143,6 +146,8 @@ struct FrameRenderer::Impl {
     if (options.any_plot() && options.plot_height < 64) {
       throw std::invalid_argument("RenderOptions: plot_height must be at least 64 pixels");
     }
+    if (options.perspective_view && options.perspective_height < 64)
+      throw std::invalid_argument("RenderOptions: perspective_height must be at least 64 pixels");
     if (options.contour_levels < 2) {
       throw std::invalid_argument("RenderOptions: contour_levels must be at least 2");
     }
@@ -269,6 +274,7 @@ struct FrameRenderer::Impl {
 
     if (options.any_plot()) plots = std::make_unique<LivePlots>(options, frame_renderer);
     if (options.cross_section_inset) section = std::make_unique<CrossSectionInset>(window, lut);
+    if (options.perspective_view) perspective = std::make_unique<PipePerspective>(window);
     if (options.bead_numbers || options.saltation_markers || options.scale_bar ||
         options.time_label || options.profile_inset) {
       overlay_renderer->SetPreserveColorBuffer(1);  // drawn over the frame, not instead of it
@@ -313,7 +319,7 @@ struct FrameRenderer::Impl {
   // of the top `height` pixels; the plot strip, when on, below them.
   void layout() {
     const int w = options.width, h = options.height;
-    strip_px = options.any_plot() ? options.plot_height : 0;
+    strip_px = options.plot_strip_height() + options.perspective_strip_height();
     const double total = options.frame_height();
     const int title_px = options.title ? std::clamp(h / 10, 14, 40) : 0;
     const int bar_px = options.colour_bar ? std::clamp(w / 14, 60, 140) : 0;
@@ -338,6 +344,9 @@ struct FrameRenderer::Impl {
     if (section)
       section->place(double(avail_w) / w, strip_px / total, double(avail_w + section_px) / w,
                      (strip_px + avail_h) / total, label_px);
+    if (perspective)
+      perspective->place(0, options.plot_strip_height() / total,
+                         double(avail_w + section_px) / w, strip_px / total);
   }
   int avail_w = 0, avail_h = 0, strip_px = 0;
   double pipe_x0_px = 0, pipe_y0_px = 0;  // where (0, 0) m lands, OpenGL pixels from bottom-left
@@ -485,8 +494,10 @@ struct FrameRenderer::Impl {
     };
     particle_colours.prepare(f, range(f).second);
     update_particle_bar();
+    particle_rgb.clear();
     for (const ParticleGlyph& p : f.particles) {
       const Rgb c = particle_colours.colour(p);
+      particle_rgb.push_back(c);
       add(p.x_m, p.y_m, p.radius_m, c);
       // Periodic images of disks that cross the seam at x = 0 or x = L.
       if (p.x_m - p.radius_m - ring_m < 0) add(p.x_m + L, p.y_m, p.radius_m, c);
@@ -553,6 +564,7 @@ struct FrameRenderer::Impl {
     update_particles(f);
     update_trails(f);
     if (section) section->update(f);
+    if (perspective) perspective->update(f, particle_rgb);
     if (plots || labels) history.record(f);
     if (plots) plots->update(history, f, range(f).second);
     if (labels) labels->update(f, {pipe_x0_px, pipe_y0_px, pixels_per_m});

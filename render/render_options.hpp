@@ -83,8 +83,16 @@ struct RenderOptions {
   bool cross_section_inset = false;
   double cross_section_x_m = -1;
 
+  // A 3D run's spheres in a translucent pipe, seen from the front and above, in a strip of
+  // perspective_height pixels under the picture (above the plot strip); frames of a 2D channel
+  // leave the strip blank, so the scene loader allows it for pipe3d only.
+  bool perspective_view = false;
+  int perspective_height = 200;
+
   bool any_plot() const { return plot_bead_velocity || plot_bulk_velocity || plot_lift || profile_inset; }
-  int frame_height() const { return height + (any_plot() ? plot_height : 0); }
+  int plot_strip_height() const { return any_plot() ? plot_height : 0; }
+  int perspective_strip_height() const { return perspective_view ? perspective_height : 0; }
+  int frame_height() const { return height + perspective_strip_height() + plot_strip_height(); }
 };
 
 // The `teaching` preset (output.preset): every plot and label above on, trails of 0.05 s (a

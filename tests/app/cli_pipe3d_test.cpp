@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "render/image.hpp"
 #include "tests/app/cli_runner.hpp"
 #include "tests/app/small_pipe3d_scene.hpp"
 
@@ -45,6 +46,19 @@ TEST(CliPipe3d, VtkOutputHoldsTheWholePipe) {
   EXPECT_NE(vti.find("WholeExtent=\"0 10 0 10 0 10\""), std::string::npos) << vti.substr(0, 400);
   EXPECT_NE(read_text(out + "/vtk/small-pipe3d_volume.pvd").find("small-pipe3d_volume_000004.vti"),
             std::string::npos);
+}
+
+TEST(CliPipe3d, PerspectiveViewAddsItsStripToEveryFrame) {
+  const std::string scene = write_temp_file("perspective_pipe3d.yaml", kSmallPipe);
+  const std::string out = scene + ".run";
+  const auto r = run_pipeflow("run " + scene +
+                              " --quiet --set output.png_frames=true --set output.width=600"
+                              " --set output.height=120 --set output.perspective_view=true"
+                              " --set output.perspective_height=100 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const render::Image frame = render::read_png(out + "/frames/frame_000004.png");
+  EXPECT_EQ(frame.width, 600);
+  EXPECT_EQ(frame.height, 220);
 }
 
 TEST(CliPipe3d, CheckStatesTheMemoryNeeded) {

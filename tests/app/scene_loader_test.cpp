@@ -51,6 +51,19 @@ TEST(SceneLoader, WrongTypeSaysWhatWasExpected) {
   EXPECT_NE(p[0].message.find("got 'long'"), std::string::npos) << p[0].message;
 }
 
+TEST(SceneLoader, PerspectiveViewIsForTheRoundPipeOnly) {
+  const auto p = problems_of("output:\n  perspective_view: true\n");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].key_path, "output.perspective_view");
+  EXPECT_EQ(p[0].line, 2);
+  EXPECT_NE(p[0].message.find("needs geometry: pipe3d"), std::string::npos) << p[0].message;
+  const Scene s = load_scene_text(
+      "geometry: pipe3d\noutput: {perspective_view: true, perspective_height: 150}\n", "p.yaml");
+  EXPECT_TRUE(s.output.render.perspective_view);
+  EXPECT_EQ(s.output.render.perspective_height, 150);
+  EXPECT_EQ(s.output.render.frame_height(), s.output.render.height + 150);
+}
+
 TEST(SceneLoader, SyntaxErrorHasALine) {
   const auto p = problems_of("fluid:\n  viscosity_m2_s: [1, 2\n");
   ASSERT_EQ(p.size(), 1u);
