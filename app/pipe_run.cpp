@@ -57,6 +57,8 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
       resumed = OutputMarks::from_blob(
           sim::restore_pipe_checkpoint(checkpoint_path, *simulation, expected).application);
       if (first) truncate_csv(out_dir + "/flow.csv", resumed.flow_csv_bytes);
+      if (first && simulation->has_spheres())
+        truncate_csv(out_dir + "/particles.csv", resumed.particles_csv_bytes);
     } else if (first) {
       write_file_atomically(out_dir + "/" + kSceneEchoFile, scene_to_json(scene).dump(2) + "\n");
     }
@@ -98,6 +100,10 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
   try {
     std::optional<FlowRecorder> flow;
     if (first) flow.emplace(out_dir + "/flow.csv", request.resume);
+    // The spheres' rows as the 2D run's particles.csv, with their z parts after them.
+    std::optional<ParticleRecorder> particles;
+    if (first && simulation->has_spheres())
+      particles.emplace(out_dir + "/particles.csv", request.resume, true);
     FrameAdapter adapter(scene.name);
     if (o.render.cross_section_inset) adapter.add_cross_section(o.render.cross_section_x_m);
     // The films and the mid-plane .vti as in 2D; with output.vtk also the whole 3D field.
@@ -113,12 +119,14 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
     if (first && o.vtk) volume = make_volume_recorder(out_dir, scene.name);
     // Collective: the sample and the gathered fields on every rank, the files on rank 0.
     const auto record = [&] {
+      simulation->sample_particles();
       last = simulation->sample();
       const lbm::PipeMacroscopic* whole = pictures ? &simulation->whole_macroscopic() : nullptr;
       std::string failure;
       if (first) {
         try {
           flow->record(last);
+          if (particles) particles->record(*simulation);
           if (film) film->record(adapter.frame(*simulation, *whole));
           if (volume) volume->record(adapter.volume(*simulation, *whole));
         } catch (const std::exception& e) {
@@ -135,9 +143,10 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
       meta.scene_hash = hash;
       const long film_frames = film ? film->frames_recorded() : 0;
       const long flow_bytes = flow ? flow->bytes() : 0;
-      meta.application =
-          OutputMarks{film_frames, flow_bytes, 0, 0, 0, segment, wall(), checkpoint_every_s}
-              .to_blob();
+      const long particle_bytes = particles ? particles->bytes() : 0;
+      meta.application = OutputMarks{film_frames, flow_bytes, particle_bytes, 0, 0, segment,
+                                     wall(),      checkpoint_every_s}
+                             .to_blob();
       sim::write_pipe_checkpoint(checkpoint_path, *simulation, meta);
     };
     ProgressReporter progress(total_steps, scene.run.duration_s, cells, quiet);
@@ -189,6 +198,7 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
                "{:.4f} m/s; {} frames\nwrote {}/summary.json\n",
                status_name(status), simulation->step_count(), simulation->time_s(), wall_s,
                summary["mlups"].get<double>(), last.bulk_velocity_m_s, frames, out_dir);
+  if (!quiet) print_particle_results(summary);
   return exit_code;
 }
 

@@ -1,7 +1,7 @@
 // `pipeflow run` of a 3D pipe scene (geometry: pipe3d): the same outputs as a
-// 2D run (flow.csv, summary.json, mid-plane frames and the MP4), checkpoints
-// and `pipeflow resume` included, on one process or over mpirun ranks; without
-// particles for now.
+// 2D run (flow.csv, particles.csv with spheres, summary.json, mid-plane frames
+// and the MP4), checkpoints and `pipeflow resume` included, on one process or
+// over mpirun ranks.
 #pragma once
 
 #include <string>

@@ -264,11 +264,7 @@ int run_command(const RunRequest& request) {
                "{:.4f} m/s; {} frames\n",
                status_name(status), simulation->step_count(), simulation->time_s(), wall(),
                summary["mlups"].get<double>(), last.bulk_velocity_m_s, frames);
-    if (simulation->particles())
-      fmt::print(stderr, "particles: mean v_x {:.4f} m/s, stable v_x {:.4f} m/s, {} saltated\n",
-                 summary["mean_particle_vx_m_s"].get<double>(),
-                 summary["stable_particle_vx_m_s"].get<double>(),
-                 summary["saltation_count"].get<int>());
+    print_particle_results(summary);
     if (status == RunStatus::kInterrupted) fmt::print(stderr, "{}\n", error);
     fmt::print(stderr, "wrote {}/summary.json\n", out_dir);
   }

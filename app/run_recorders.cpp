@@ -8,6 +8,7 @@
 #include "app/csv_table.hpp"
 #include "engine/diag/bed_structure.hpp"
 #include "engine/diag/bed_transport.hpp"
+#include "engine/sim/pipe_spheres.hpp"
 
 namespace pf::app {
 
@@ -25,10 +26,33 @@ void FlowRecorder::record(const sim::FlowSample& s) {
   last_ = s;
 }
 
-ParticleRecorder::ParticleRecorder(const std::string& path, bool append)
-    : csv_(path, {"time_s", "id", "x_m", "y_m", "vx_m_s", "vy_m_s", "omega_rad_s", "fx_N", "fy_N",
-                  "lift_m", "saltated"},
-           append) {}
+namespace {
+
+std::vector<std::string> particle_columns(bool spheres) {
+  std::vector<std::string> columns = {"time_s", "id",     "x_m",         "y_m",
+                                      "vx_m_s", "vy_m_s", "omega_rad_s", "fx_N",
+                                      "fy_N",   "lift_m", "saltated"};
+  if (spheres)
+    columns.insert(columns.end(), {"z_m", "vz_m_s", "fz_N", "omega_x_rad_s", "omega_y_rad_s"});
+  return columns;
+}
+
+}  // namespace
+
+ParticleRecorder::ParticleRecorder(const std::string& path, bool append, bool spheres)
+    : csv_(path, particle_columns(spheres), append), spheres_(spheres) {}
+
+void ParticleRecorder::write(double time_s, const Row& r) {
+  const auto g = [](double v) { return fmt::format("{:.9g}", v); };
+  std::vector<std::string> cells = {
+      g(time_s),          fmt::format("{}", r.id), g(r.position_m.x()), g(r.position_m.y()),
+      g(r.velocity_m_s.x()), g(r.velocity_m_s.y()), g(r.omega_rad_s.z()), g(r.force_N.x()),
+      g(r.force_N.y()),   g(r.lift_m),             r.saltated ? "1" : "0"};
+  if (spheres_)
+    cells.insert(cells.end(), {g(r.position_m.z()), g(r.velocity_m_s.z()), g(r.force_N.z()),
+                               g(r.omega_rad_s.x()), g(r.omega_rad_s.y())});
+  csv_.row_text(cells);
+}
 
 void ParticleRecorder::record(const sim::Simulation& simulation) {
   const dem::DemSystem* dem = simulation.particles();
@@ -39,14 +63,43 @@ void ParticleRecorder::record(const sim::Simulation& simulation) {
   const auto& salt = simulation.saltation().records();
   for (std::size_t k = 0; k < disks.size(); ++k) {
     const dem::Disk& d = disks[k];
-    const double fx = k < loads.size() ? u.force_to_si(loads[k].fx) : 0.0;
-    const double fy = k < loads.size() ? u.force_to_si(loads[k].fy) : 0.0;
-    csv_.row_text({fmt::format("{:.9g}", simulation.time_s()), fmt::format("{}", d.id),
-                   fmt::format("{:.9g}", d.position_m.x()), fmt::format("{:.9g}", d.position_m.y()),
-                   fmt::format("{:.9g}", d.velocity_m_s.x()), fmt::format("{:.9g}", d.velocity_m_s.y()),
-                   fmt::format("{:.9g}", d.omega_rad_s), fmt::format("{:.9g}", fx),
-                   fmt::format("{:.9g}", fy), fmt::format("{:.9g}", diag::SaltationTracker::lift_m(d)),
-                   k < salt.size() && salt[k].saltated ? "1" : "0"});
+    Row row;
+    row.id = d.id;
+    row.position_m = {d.position_m.x(), d.position_m.y(), 0.0};
+    row.velocity_m_s = {d.velocity_m_s.x(), d.velocity_m_s.y(), 0.0};
+    row.omega_rad_s = {0.0, 0.0, d.omega_rad_s};
+    row.force_N = k < loads.size() ? Eigen::Vector3d(u.force_to_si(loads[k].fx),
+                                                     u.force_to_si(loads[k].fy), 0.0)
+                                   : Eigen::Vector3d::Zero();
+    row.lift_m = diag::SaltationTracker::lift_m(d);
+    row.saltated = k < salt.size() && salt[k].saltated;
+    write(simulation.time_s(), row);
+  }
+}
+
+void ParticleRecorder::record(const sim::PipeSimulation& simulation) {
+  const dem::SphereSystem* system = simulation.spheres();
+  if (!system) return;
+  const UnitConverter& u = simulation.units();
+  // The scene's frame (particles.disks): y from the pipe's lowest point, z from the mid-plane.
+  const Eigen::Vector3d origin(0.0, sim::pipe_bottom_y_m(simulation.config()),
+                               system->parameters().domain.axis_yz_m.y());
+  const auto spheres = system->spheres();
+  const auto loads = simulation.last_loads();
+  const auto& salt = simulation.saltation().records();
+  for (std::size_t k = 0; k < spheres.size(); ++k) {
+    const dem::Sphere& s = spheres[k];
+    Row row;
+    row.id = s.id;
+    row.position_m = s.position_m - origin;
+    row.velocity_m_s = s.velocity_m_s;
+    row.omega_rad_s = s.omega_rad_s;
+    row.force_N = Eigen::Vector3d::Zero();
+    if (k < loads.size())
+      for (int a = 0; a < 3; ++a) row.force_N[a] = u.force_to_si(loads[k].force[a]);
+    row.lift_m = simulation.saltation().lift_m(s);
+    row.saltated = k < salt.size() && salt[k].saltated;
+    write(simulation.time_s(), row);
   }
 }
 

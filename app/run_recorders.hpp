@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/csv_writer.hpp"
+#include "engine/sim/pipe_simulation.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace pf::app {
@@ -22,15 +23,28 @@ class FlowRecorder {
   sim::FlowSample last_;
 };
 
-// time_s, id, x_m, y_m, vx_m_s, vy_m_s, omega_rad_s, fx_N, fy_N, lift_m, saltated
+// time_s, id, x_m, y_m, vx_m_s, vy_m_s, omega_rad_s, fx_N, fy_N, lift_m, saltated; y from the
+// pipe's bottom, omega about z (the 2D disk's spin). A 3D pipe's spheres add z_m (across from
+// the vertical mid-plane), vz_m_s, fz_N, omega_x_rad_s and omega_y_rad_s after these.
 class ParticleRecorder {
  public:
-  ParticleRecorder(const std::string& path, bool append);
+  ParticleRecorder(const std::string& path, bool append, bool spheres = false);
   void record(const sim::Simulation& simulation);
+  void record(const sim::PipeSimulation& simulation);
   long bytes() const { return csv_.bytes(); }
 
  private:
+  // One particle's row in SI units (2D: z parts 0).
+  struct Row {
+    int id = 0;
+    Eigen::Vector3d position_m, velocity_m_s, omega_rad_s, force_N;
+    double lift_m = 0;
+    bool saltated = false;
+  };
+  void write(double time_s, const Row& row);
+
   CsvWriter csv_;
+  bool spheres_;
 };
 
 // bed.csv: time_s, transport_beads_s, transport_kg_s, transport_m2_s, saltating_fraction,

@@ -15,6 +15,14 @@ const char* status_name(RunStatus s) {
   }
 }
 
+void print_particle_results(const nlohmann::json& summary) {
+  if (summary["particles"].empty()) return;
+  fmt::print(stderr, "particles: mean v_x {:.4f} m/s, stable v_x {:.4f} m/s, {} saltated\n",
+             summary["mean_particle_vx_m_s"].get<double>(),
+             summary["stable_particle_vx_m_s"].get<double>(),
+             summary["saltation_count"].get<int>());
+}
+
 void mark_failed(const std::exception& e, RunStatus& status, std::string& error, int& exit_code) {
   status = RunStatus::kFailed;
   error = e.what();
@@ -24,26 +32,37 @@ void mark_failed(const std::exception& e, RunStatus& status, std::string& error,
 
 namespace {
 
-nlohmann::json particle_summary(const sim::Simulation& simulation) {
+// The particle results of a run with disks (2D) or spheres (3D), the same keys for both.
+template <class Particle>
+void add_particle_results(nlohmann::json& j, std::span<const Particle> particles,
+                          const diag::SaltationTracker& saltation,
+                          const diag::ParticleStatistics& stats, int dem_substeps) {
   nlohmann::json list = nlohmann::json::array();
-  const dem::DemSystem* dem = simulation.particles();
-  if (!dem) return list;
-  const auto disks = dem->disks();
-  const auto& salt = simulation.saltation().records();
-  const auto mean = simulation.particle_statistics().per_particle_mean_vx_m_s();
-  for (std::size_t k = 0; k < disks.size(); ++k) {
+  const auto& salt = saltation.records();
+  const auto mean = stats.per_particle_mean_vx_m_s();
+  for (std::size_t k = 0; k < particles.size(); ++k) {
     const diag::SaltationRecord& r = salt[k];
-    list.push_back({{"id", disks[k].id},
-                    {"diameter_m", 2 * disks[k].radius_m},
+    list.push_back({{"id", particles[k].id},
+                    {"diameter_m", 2 * particles[k].radius_m},
                     {"saltated", r.saltated},
                     {"saltation_order", r.order},
                     {"first_saltation_time_s", r.saltated ? nlohmann::json(r.first_saltation_time_s)
                                                           : nlohmann::json(nullptr)},
                     {"max_lift_m", r.max_lift_m},
                     {"mean_vx_m_s", k < mean.size() ? mean[k] : 0.0},
-                    {"final_vx_m_s", disks[k].velocity_m_s.x()}});
+                    {"final_vx_m_s", particles[k].velocity_m_s.x()}});
   }
-  return list;
+  j["dem_substeps_per_step"] = dem_substeps;
+  j["particles"] = list;
+  j["saltation_count"] = saltation.saltation_count();
+  j["saltation_threshold_diameters"] = saltation.threshold_diameters();
+  j["mean_particle_vx_m_s"] = stats.mean_vx_m_s_overall();
+  const diag::StableVelocity stable = stats.stable_velocity();
+  j["stable_particle_vx_m_s"] = stable.value_m_s;
+  j["stable_velocity_rule"] = {{"window", "last 20% of the output samples"},
+                               {"drift_bound", 0.05},
+                               {"drift_fraction", stable.drift_fraction},
+                               {"steady", stable.steady}};
 }
 
 }  // namespace
@@ -97,6 +116,10 @@ nlohmann::json pipe_run_summary(const Scene& scene, sim::PipeSimulation& simulat
                   {"ranks", fluid.communicator().ranks()},
                   {"wall_links", fluid.wall_links().size()},
                   {"tau0", fluid.collision().tau0}};
+  const dem::SphereSystem* spheres = simulation.spheres();
+  add_particle_results(j, spheres ? spheres->spheres() : std::span<const dem::Sphere>{},
+                       simulation.saltation(), simulation.particle_statistics(),
+                       simulation.dem_substeps());
   return j;
 }
 
@@ -110,18 +133,9 @@ nlohmann::json run_summary(const Scene& scene, sim::Simulation& simulation, doub
   j["lattice"] = {{"nx", simulation.nx()},
                   {"ny", simulation.ny()},
                   {"tau0", simulation.fluid().collision().tau0}};
-  j["dem_substeps_per_step"] = simulation.dem_substeps();
-  j["particles"] = particle_summary(simulation);
-  j["saltation_count"] = simulation.saltation().saltation_count();
-  j["saltation_threshold_diameters"] = simulation.saltation().threshold_diameters();
-  const diag::ParticleStatistics& stats = simulation.particle_statistics();
-  j["mean_particle_vx_m_s"] = stats.mean_vx_m_s_overall();
-  const diag::StableVelocity stable = stats.stable_velocity();
-  j["stable_particle_vx_m_s"] = stable.value_m_s;
-  j["stable_velocity_rule"] = {{"window", "last 20% of the output samples"},
-                               {"drift_bound", 0.05},
-                               {"drift_fraction", stable.drift_fraction},
-                               {"steady", stable.steady}};
+  const dem::DemSystem* dem = simulation.particles();
+  add_particle_results(j, dem ? dem->disks() : std::span<const dem::Disk>{}, simulation.saltation(),
+                       simulation.particle_statistics(), simulation.dem_substeps());
   return j;
 }
 

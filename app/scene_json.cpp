@@ -19,6 +19,7 @@ const char* layout_name(sim::ParticleLayout layout) {
     case sim::ParticleLayout::kBedRow: return "bed_row";
     case sim::ParticleLayout::kExplicit: return "list";
     case sim::ParticleLayout::kBed: return "bed";
+    case sim::ParticleLayout::kFeed: return "feed";
   }
   return "bed_row";
 }
@@ -75,9 +76,17 @@ nlohmann::json scene_to_json(const Scene& s) {
                 {"response_time_s", c.drive.response_time_s}};
   const sim::ParticlesConfig& p = c.particles;
   nlohmann::json disks = nlohmann::json::array();
-  for (const sim::DiskSpec& d : p.disks)
-    disks.push_back({{"x_m", d.x_m}, {"y_m", d.y_m}, {"diameter_m", d.diameter_m},
-                     {"vx_m_s", d.vx_m_s}, {"vy_m_s", d.vy_m_s}});
+  const bool pipe3d = c.geometry == sim::Geometry::kPipe3d;
+  for (const sim::DiskSpec& d : p.disks) {
+    nlohmann::json disk = {{"x_m", d.x_m}, {"y_m", d.y_m}, {"diameter_m", d.diameter_m},
+                           {"vx_m_s", d.vx_m_s}, {"vy_m_s", d.vy_m_s}};
+    // A 2D scene refuses z: its echo must read back.
+    if (pipe3d) {
+      disk["z_m"] = d.z_m;
+      disk["vz_m_s"] = d.vz_m_s;
+    }
+    disks.push_back(disk);
+  }
   j["particles"] = {{"count", p.count},
                     {"diameter_m", p.diameter_m},
                     {"density_kg_m3", p.density_kg_m3},
@@ -85,6 +94,7 @@ nlohmann::json scene_to_json(const Scene& s) {
                     {"bed", bed_json(p)},
                     {"gap_radii", p.gap_radii},
                     {"first_x_m", p.first_x_m},
+                    {"feed_spacing_m", p.feed_spacing_m},
                     {"disks", disks},
                     {"fixed", p.fixed},
                     {"time_step_fraction", p.time_step_fraction},

@@ -15,6 +15,7 @@
 #include "engine/lbm/initial_profile.hpp"
 #include "engine/lbm/pipe_profile.hpp"
 #include "engine/sim/pipe_simulation.hpp"
+#include "engine/sim/pipe_spheres.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace pf::app {
@@ -135,7 +136,8 @@ void read_drive(MapReader r, sim::DriveConfig& drive) {
     r.problem("mode", "mode bulk_velocity needs drive.target_bulk_velocity_m_s");
 }
 
-void read_disk_list(MapReader& r, std::vector<sim::DiskSpec>& disks) {
+// In pipe3d each entry is a sphere, with z_m and vz_m_s across the pipe; a 2D disk has no z.
+void read_disk_list(MapReader& r, std::vector<sim::DiskSpec>& disks, bool pipe3d) {
   int k = 0;
   for (const YAML::Node& item : r.list("disks")) {
     MapReader d(item, r.key_path("disks") + fmt::format("[{}]", k++), r.problems());
@@ -145,6 +147,11 @@ void read_disk_list(MapReader& r, std::vector<sim::DiskSpec>& disks) {
     spec.diameter_m = d.number("diameter_m", spec.diameter_m, positive("m"));
     spec.vx_m_s = d.number("vx_m_s", spec.vx_m_s, between(-100, 100, "m/s"));
     spec.vy_m_s = d.number("vy_m_s", spec.vy_m_s, between(-100, 100, "m/s"));
+    spec.z_m = d.number("z_m", spec.z_m, between(-1e3, 1e3, "m"));
+    spec.vz_m_s = d.number("vz_m_s", spec.vz_m_s, between(-100, 100, "m/s"));
+    for (const char* key : {"z_m", "vz_m_s"})
+      if (!pipe3d && d.has(key))
+        d.problem(key, "a 2D disk has no z: z_m and vz_m_s are for geometry: pipe3d (spheres)");
     disks.push_back(spec);
   }
 }
@@ -179,16 +186,20 @@ void read_bed(MapReader r, sim::ParticlesConfig& p) {
 // No solid is denser than osmium (22 590 kg/m^3).
 constexpr double kMaxSaneDensity_kg_m3 = 25000;
 
-void read_particles(MapReader r, sim::ParticlesConfig& p) {
+void read_particles(MapReader r, sim::ParticlesConfig& p, sim::Geometry geometry) {
   p.count = static_cast<int>(r.integer("count", p.count, 0, 100000));
   p.diameter_m = r.number("diameter_m", p.diameter_m, positive("m"));
   p.density_kg_m3 = r.number("density_kg_m3", p.density_kg_m3,
                              {0.0, kMaxSaneDensity_kg_m3, true, "kg/m^3, below osmium's 22 590"});
   p.layout = static_cast<sim::ParticleLayout>(
-      r.choice("layout", {"bed_row", "list", "bed"}, static_cast<int>(p.layout)));
+      r.choice("layout", {"bed_row", "list", "bed", "feed"}, static_cast<int>(p.layout)));
   p.gap_radii = r.number("gap_radii", p.gap_radii, non_negative("radii"));
   p.first_x_m = r.number("first_x_m", p.first_x_m, non_negative("m"));
-  read_disk_list(r, p.disks);
+  p.feed_spacing_m = r.number("feed_spacing_m", p.feed_spacing_m, positive("m"));
+  if (p.layout == sim::ParticleLayout::kFeed && p.count > 0)
+    r.problem("count", "layout feed takes its count from pipe.length_m / particles.feed_spacing_m: "
+                       "leave particles.count out (or use layout bed_row)");
+  read_disk_list(r, p.disks, geometry == sim::Geometry::kPipe3d);
   if (p.layout == sim::ParticleLayout::kExplicit && p.disks.empty())
     r.problem("layout", "layout list needs particles.disks: a list of {x_m, y_m, diameter_m}");
   read_bed(r.section("bed"), p);
@@ -273,17 +284,16 @@ void read_output(MapReader r, OutputSettings& o) {
   o.video_options.bit_rate = r.number("bit_rate", o.video_options.bit_rate, positive("bits/s"));
 }
 
+// Both geometries: the sizes against the pipe and the lattice, then the engine's own checks
+// of the particles it would place (disks in 2D, spheres in pipe3d).
 void check_particles(MapReader& root, const Scene& s) {
   const sim::SimulationConfig& c = s.simulation;
   const sim::ParticlesConfig& p = c.particles;
-  const bool any = p.layout == sim::ParticleLayout::kExplicit ? !p.disks.empty()
-                   : p.layout == sim::ParticleLayout::kBed
-                       ? p.count > 0 || p.bed.bed_height_m || p.bed.solid_fraction
-                       : p.count > 0;
-  if (!any) return;
-  double largest = p.layout == sim::ParticleLayout::kBedRow ? p.diameter_m
-                   : p.layout == sim::ParticleLayout::kBed  ? p.bed.sizes.max_diameter_m
-                                                            : 0.0;
+  if (!sim::has_particles(c)) return;
+  const bool row = p.layout == sim::ParticleLayout::kBedRow || p.layout == sim::ParticleLayout::kFeed;
+  double largest = row                                     ? p.diameter_m
+                   : p.layout == sim::ParticleLayout::kBed ? p.bed.sizes.max_diameter_m
+                                                           : 0.0;
   for (const sim::DiskSpec& d : p.disks) largest = std::max(largest, d.diameter_m);
   if (largest >= c.pipe.diameter_m) {
     root.problem("particles", fmt::format("a particle of diameter {} m does not fit in the pipe of "
@@ -296,18 +306,20 @@ void check_particles(MapReader& root, const Scene& s) {
     root.problem("particles", fmt::format("particles of diameter {} m span under two lattice cells "
                                           "(dx = {} m): the fluid cannot resolve them",
                                           smallest, c.lattice.dx_m));
-  for (const std::string& message : sim::validate_particles(c)) root.problem("particles", message);
+  const std::vector<std::string> problems = c.geometry == sim::Geometry::kPipe3d
+                                                ? sim::validate_spheres(c)
+                                                : sim::validate_particles(c);
+  for (const std::string& message : problems) root.problem("particles", message);
 }
 
-// What geometry: pipe3d does not carry yet, and whether its lattice fits in memory.
-void check_pipe3d(MapReader& root, const Scene& s) {
+// What geometry: pipe3d does not carry yet, and whether its lattice fits in memory. Returns
+// false when the pipe itself is refused (its spheres are then not checked against it).
+bool check_pipe3d(MapReader& root, const Scene& s) {
   const sim::SimulationConfig& c = s.simulation;
-  const sim::ParticlesConfig& p = c.particles;
-  if (p.layout == sim::ParticleLayout::kExplicit ? !p.disks.empty() : p.count > 0)
-    root.problem("particles", "geometry pipe3d carries water only (spheres come with the 3D pipe's "
-                              "part 2): set particles.count: 0, or geometry: channel2d");
-  if (c.pipe.ends == sim::PipeEnds::kWalls)
+  if (c.pipe.ends == sim::PipeEnds::kWalls) {
     root.problem("pipe", "geometry pipe3d is periodic along the axis: expected pipe.ends: periodic");
+    return false;
+  }
   const sim::PipeLatticeSize size = sim::pipe_lattice_size(c);
   const double available = available_memory_bytes();
   if (size.bytes > available)
@@ -318,6 +330,7 @@ void check_pipe3d(MapReader& root, const Scene& s) {
                              c.lattice.dx_m, std::round(c.pipe.length_m / c.lattice.dx_m),
                              std::ceil(size.diameter) + 2, std::ceil(size.diameter) + 2, size.bytes,
                              size.bytes / (1 << 30), available, available / (1 << 30)));
+  return size.bytes <= available;
 }
 
 void check_consistency(MapReader& root, const Scene& s) {
@@ -331,7 +344,7 @@ void check_consistency(MapReader& root, const Scene& s) {
     root.problem("lattice", fmt::format("dx_m = {} gives {:.1f} cells along the pipe; need at least 4",
                                         dx, c.pipe.length_m / dx));
   const double cells = (c.pipe.length_m / dx) * (c.pipe.diameter_m / dx);
-  if (pipe3d) check_pipe3d(root, s);
+  const bool usable_pipe = !pipe3d || check_pipe3d(root, s);
   if (!pipe3d && cells > kMaxLatticeCells)
     root.problem("lattice", fmt::format("dx_m = {} gives {:.3g} lattice cells; at most {:.3g} "
                                         "(about {} GB of populations)",
@@ -357,7 +370,7 @@ void check_consistency(MapReader& root, const Scene& s) {
   if (s.output.render.profile_x_m > c.pipe.length_m)
     root.problem("output", fmt::format("output.profile_x_m = {} m lies beyond the pipe's length "
                                        "of {} m", s.output.render.profile_x_m, c.pipe.length_m));
-  if (!pipe3d) check_particles(root, s);
+  if (usable_pipe) check_particles(root, s);
 }
 
 Scene read_scene(YAML::Node root, const std::string& file, const std::vector<SceneOverride>& overrides) {
@@ -380,7 +393,7 @@ Scene read_scene(YAML::Node root, const std::string& file, const std::vector<Sce
     read_fluid(r.section("fluid"), scene.simulation.fluid, scene.simulation.geometry);
     read_initial_flow(r.section("initial_flow"), scene.simulation.initial_flow);
     read_drive(r.section("drive"), scene.simulation.drive);
-    read_particles(r.section("particles"), scene.simulation.particles);
+    read_particles(r.section("particles"), scene.simulation.particles, scene.simulation.geometry);
     read_contact(r.section("contact"), scene.simulation.particles.contact);
     read_coupling(r.section("coupling"), scene.simulation.coupling);
     scene.simulation.gravity_m_s2 = r.pair("gravity_m_s2", scene.simulation.gravity_m_s2);

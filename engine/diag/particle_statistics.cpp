@@ -6,19 +6,28 @@
 namespace pf::diag {
 
 void ParticleStatistics::sample(std::span<const dem::Disk> disks, double time_s) {
-  if (sum_vx_.size() != disks.size()) {
-    sum_vx_.assign(disks.size(), 0.0);
-    last_vx_.assign(disks.size(), 0.0);
+  sample_particles(disks, time_s);
+}
+
+void ParticleStatistics::sample(std::span<const dem::Sphere> spheres, double time_s) {
+  sample_particles(spheres, time_s);
+}
+
+template <class Particle>
+void ParticleStatistics::sample_particles(std::span<const Particle> particles, double time_s) {
+  if (sum_vx_.size() != particles.size()) {
+    sum_vx_.assign(particles.size(), 0.0);
+    last_vx_.assign(particles.size(), 0.0);
   }
   double swarm = 0;
-  for (std::size_t k = 0; k < disks.size(); ++k) {
-    const double vx = disks[k].velocity_m_s.x();
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const double vx = particles[k].velocity_m_s.x();
     sum_vx_[k] += vx;
     last_vx_[k] = vx;
     swarm += vx;
   }
   times_s_.push_back(time_s);
-  swarm_vx_.push_back(disks.empty() ? 0.0 : swarm / static_cast<double>(disks.size()));
+  swarm_vx_.push_back(particles.empty() ? 0.0 : swarm / static_cast<double>(particles.size()));
 }
 
 std::vector<double> ParticleStatistics::per_particle_mean_vx_m_s() const {

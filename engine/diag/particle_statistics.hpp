@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/dem/disk.hpp"
+#include "engine/dem/sphere.hpp"
 
 namespace pf::diag {
 
@@ -22,6 +23,7 @@ struct StableVelocity {
 class ParticleStatistics {
  public:
   void sample(std::span<const dem::Disk> disks, double time_s);
+  void sample(std::span<const dem::Sphere> spheres, double time_s);
 
   // Per particle: mean of v_x over all samples, and its last value.
   std::vector<double> per_particle_mean_vx_m_s() const;
@@ -38,6 +40,9 @@ class ParticleStatistics {
   std::size_t samples() const { return times_s_.size(); }
 
  private:
+  template <class Particle>
+  void sample_particles(std::span<const Particle> particles, double time_s);
+
   std::vector<double> sum_vx_;
   std::vector<double> last_vx_;
   std::vector<double> times_s_;

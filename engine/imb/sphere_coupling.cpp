@@ -114,6 +114,22 @@ void SphereCoupling::merge() {
   captured_ = false;
 }
 
+void SphereCoupling::blend_solid_velocity(std::span<const SolidSphere> spheres, std::span<double> ux,
+                                          std::span<double> uy, std::span<double> uz) const {
+  const std::span<double> u[3] = {ux, uy, uz};
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    Vec3 us{};
+    double covered = 0;
+    for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) {
+      const Cover& cover = covers_[c];
+      for (int a = 0; a < 3; ++a) us[a] += cover.fraction * spheres[cover.sphere].velocity[a];
+      covered += cover.fraction;
+    }
+    const double eps = fraction_[k];
+    for (int a = 0; a < 3; ++a) u[a][cells_[k]] = (1.0 - eps) * u[a][cells_[k]] + eps * us[a] / covered;
+  }
+}
+
 void SphereCoupling::capture_streamed(const lbm::PipeFluidSolver& fluid) {
   if (&fluid != &fluid_) throw std::logic_error("SphereCoupling: a different fluid than it was built for");
   const long count = static_cast<long>(cells_.size());

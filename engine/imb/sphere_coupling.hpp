@@ -71,6 +71,13 @@ class SphereCoupling {
   void collide(lbm::PipeFluidSolver& fluid, std::span<const SolidSphere> spheres,
                std::vector<SphereLoad>& loads);
 
+  // Sets u = (1 - eps) u + eps u_s in every covered cell of the last map(),
+  // u_s the spheres' fraction-weighted centre velocity (as ImbCoupling's):
+  // an initial fluid that moves with the spheres where they are. The spans
+  // are indexed as PipeLattice::index (PipeMacroscopic's fields).
+  void blend_solid_velocity(std::span<const SolidSphere> spheres, std::span<double> ux,
+                            std::span<double> uy, std::span<double> uz) const;
+
   // The covered cells of this slab (increasing local index) and their solid fraction.
   std::span<const std::size_t> covered_cells() const { return cells_; }
   std::span<const double> covered_fractions() const { return fraction_; }

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "engine/sim/diagnostics_sections.hpp"
+
 namespace pf::sim {
 
 namespace {
@@ -18,14 +20,11 @@ namespace {
 using namespace checkpoint_io;
 constexpr Tag kMagic = {'P', 'F', 'C', 'K'};
 constexpr Tag kParticlesTag = {'P', 'A', 'R', 'T'};
-constexpr Tag kSaltationTag = {'S', 'A', 'L', 'T'};
-constexpr Tag kStatisticsTag = {'S', 'T', 'A', 'T'};
 
 // Bytes per stored element (the layout in checkpoint.hpp).
 constexpr std::size_t kDiskBytes = 4 + 17 * 8;
 constexpr std::size_t kHistoryBytes = 2 * 4 + 2 * 8;
 constexpr std::size_t kLoadBytes = 3 * 8;
-constexpr std::size_t kSaltationBytes = 4 + 1 + 4 + 2 * 8;
 constexpr std::size_t kFluidHeadBytes = 3 * 4 + 2 * 8 + 8;
 
 // ---- writing -------------------------------------------------------------------------------
@@ -81,30 +80,6 @@ std::string particles_section(const Simulation& simulation) {
   return b.bytes();
 }
 
-std::string saltation_section(const Simulation& simulation) {
-  const auto& records = simulation.saltation().records();
-  ByteBuffer b;
-  b.put(static_cast<std::uint64_t>(records.size()));
-  for (const diag::SaltationRecord& r : records) {
-    b.put(static_cast<std::int32_t>(r.id));
-    b.put(static_cast<std::uint8_t>(r.saltated ? 1 : 0));
-    b.put(static_cast<std::int32_t>(r.order));
-    b.put(r.first_saltation_time_s);
-    b.put(r.max_lift_m);
-  }
-  return b.bytes();
-}
-
-std::string statistics_section(const Simulation& simulation) {
-  const diag::ParticleStatistics& s = simulation.particle_statistics();
-  ByteBuffer b;
-  b.put_doubles(s.sum_vx_m_s());
-  b.put_doubles(s.final_vx_m_s());
-  b.put_doubles(s.times_s());
-  b.put_doubles(s.swarm_vx_m_s());
-  return b.bytes();
-}
-
 void write_all(HashingWriter& out, const Simulation& simulation, const CheckpointMeta& meta) {
   out.section(kMetaTag, meta_section(meta, simulation));
   out.section(kApplicationTag, meta.application);
@@ -132,8 +107,8 @@ void write_all(HashingWriter& out, const Simulation& simulation, const Checkpoin
   out.section(kDriveTag, drive.bytes());
 
   if (simulation.has_particles()) out.section(kParticlesTag, particles_section(simulation));
-  out.section(kSaltationTag, saltation_section(simulation));
-  out.section(kStatisticsTag, statistics_section(simulation));
+  out.section(kSaltationTag, saltation_section(simulation.saltation().records()));
+  out.section(kStatisticsTag, statistics_section(simulation.particle_statistics()));
 }
 
 // ---- reading -------------------------------------------------------------------------------
@@ -190,27 +165,6 @@ void parse_particles(Cursor& c, SimulationState& s) {
   if (!s.loads.empty() && s.loads.size() != s.disks.size())
     c.corrupt(std::to_string(s.loads.size()) + " loads for " + std::to_string(s.disks.size()) +
               " disks");
-}
-
-void parse_saltation(Cursor& c, SimulationState& s) {
-  s.saltation.resize(c.get_count(kSaltationBytes));
-  for (diag::SaltationRecord& r : s.saltation) {
-    r.id = c.get<std::int32_t>();
-    r.saltated = c.get<std::uint8_t>() != 0;
-    r.order = c.get<std::int32_t>();
-    r.first_saltation_time_s = c.get<double>();
-    r.max_lift_m = c.get<double>();
-  }
-}
-
-void parse_statistics(Cursor& c, SimulationState& s) {
-  std::vector<double> sum = c.get_doubles();
-  std::vector<double> last = c.get_doubles();
-  std::vector<double> times = c.get_doubles();
-  std::vector<double> swarm = c.get_doubles();
-  if (swarm.size() != times.size() || last.size() != sum.size())
-    c.corrupt("the statistics accumulators differ in length");
-  s.statistics.restore(std::move(sum), std::move(last), std::move(times), std::move(swarm));
 }
 
 // The fluid section: the head through a Cursor, the populations straight into the state.
@@ -271,9 +225,9 @@ ParsedCheckpoint parse_checkpoint(const std::string& path, bool meta_only) {
       parse_particles(c, out.state);
       out.has_particles = true;
     } else if (tag == kSaltationTag) {
-      parse_saltation(c, out.state);
+      out.state.saltation = parse_saltation(c);
     } else if (tag == kStatisticsTag) {
-      parse_statistics(c, out.state);
+      out.state.statistics = parse_statistics(c);
     } else {
       c.corrupt("unknown section");
     }

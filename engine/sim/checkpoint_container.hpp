@@ -65,6 +65,9 @@ class ByteBuffer {
     put(v.x());
     put(v.y());
   }
+  void put_vector(const Eigen::Vector3d& v) {
+    for (int a = 0; a < 3; ++a) put(v[a]);
+  }
   void put_string(std::string_view s) {
     put(static_cast<std::uint64_t>(s.size()));
     bytes_.append(s);
@@ -148,6 +151,11 @@ class Cursor {
     const double x = get<double>();
     const double y = get<double>();
     return {x, y};
+  }
+  Eigen::Vector3d get_vector3() {
+    Eigen::Vector3d v;
+    for (int a = 0; a < 3; ++a) v[a] = get<double>();
+    return v;
   }
   // A u64 element count, checked against the bytes left so that a corrupt count cannot ask
   // for a huge allocation.

@@ -20,9 +20,16 @@ namespace pf::sim {
 //   "DRIV"  f64 drive_integral | f64 drive_acceleration | f64 last_bulk_velocity
 //   "WALL"  u64 count | count x f64: the near-wall model's radial-bin mean
 //           velocities (count 0 with fluid.wall_model: none)
+//   "SPHR"  (only with spheres) f64 dem_time_s | i32 dem_substeps | u64 n | n x sphere
+//           (i32 id | f64 position[3], velocity[3], orientation w x y z, omega[3], radius,
+//           mass, inertia, hydro_force[3], hydro_torque[3], contact_force[3],
+//           contact_torque[3]) | u64 h | h x contact (i32 first id | i32 second id |
+//           f64 tangential spring[3] | f64 rolling spring torque[3]) | u64 l | l x load
+//           (f64 force[3] | f64 torque[3], lattice units)
+//   "SALT", "STAT"  the saltation records and velocity statistics (diagnostics_sections.hpp)
 //   "END "  the container's checksum.
-// Version 2 added "WALL".
-inline constexpr std::uint32_t kPipeCheckpointFormatVersion = 2;
+// Version 2 added "WALL", version 3 "SPHR", "SALT" and "STAT".
+inline constexpr std::uint32_t kPipeCheckpointFormatVersion = 3;
 
 // Collective: every rank calls it, rank 0 gathers the slabs and writes the file
 // (meta's scene_hash and application are used; see write_checkpoint()).
@@ -33,8 +40,8 @@ void write_pipe_checkpoint(const std::string& path, PipeSimulation& simulation,
 CheckpointMeta read_pipe_checkpoint_meta(const std::string& path);
 
 // Every rank reads and verifies the file and restores its slab; refuses a
-// foreign scene hash or another lattice (CheckpointError, the simulation
-// unchanged). Returns the file's meta.
+// foreign scene hash, another lattice or other spheres than the scene's
+// (CheckpointError, the simulation unchanged). Returns the file's meta.
 CheckpointMeta restore_pipe_checkpoint(const std::string& path, PipeSimulation& simulation,
                                        const CheckpointMeta& expected);
 

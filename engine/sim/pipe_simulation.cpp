@@ -87,6 +87,22 @@ PipeSimulation::PipeSimulation(const SimulationConfig& config, SlabCommunicator&
   profile.centreline_velocity =
       initial_centreline_velocity(init, units_, lbm::pipe_power_law_bulk_ratio(init.exponent));
   lbm::pipe_power_law_fields(profile, fluid_, macroscopic_);
+  if (has_particles(config)) {
+    if (const auto problems = validate_spheres(config); !problems.empty()) {
+      std::string message = problems.front();
+      for (std::size_t k = 1; k < problems.size(); ++k) message += "; " + problems[k];
+      throw std::invalid_argument(message);
+    }
+    spheres_.emplace(sphere_dem_parameters(config), initial_spheres(config));
+    coupling_.emplace(fluid_, imb::SphereImbParameters{config.coupling.weighting,
+                                                       config.coupling.solid_velocity});
+    map_spheres();
+    saltation_.set_floor_height(pipe_bottom_y_m(config));
+    saltation_.update(spheres_->spheres(), 0.0);
+    // As in 2D (FluidInsideParticles): the fluid under a sphere starts with the sphere.
+    if (init.fluid_inside_particles == FluidInsideParticles::kParticleVelocity)
+      coupling_->blend_solid_velocity(solids_, macroscopic_.ux, macroscopic_.uy, macroscopic_.uz);
+  }
   fluid_.initialize_equilibrium(macroscopic_.rho, macroscopic_.ux, macroscopic_.uy, macroscopic_.uz);
   std::vector<double> planes(fluid_.nx(), 0.0);
   const std::size_t nx = static_cast<std::size_t>(fluid_.nx());
@@ -102,19 +118,10 @@ PipeSimulation::PipeSimulation(const SimulationConfig& config, SlabCommunicator&
     // The first step already sees the eddy viscosity of the initial profile.
     update_wall_model(initial_bin_velocity(*wall_model_, macroscopic_, comm, fluid_.slab()));
   }
-  if (has_particles(config)) {
-    if (const auto problems = validate_spheres(config); !problems.empty()) {
-      std::string message = problems.front();
-      for (std::size_t k = 1; k < problems.size(); ++k) message += "; " + problems[k];
-      throw std::invalid_argument(message);
-    }
-    spheres_.emplace(sphere_dem_parameters(config), initial_spheres(config));
-    coupling_.emplace(fluid_, imb::SphereImbParameters{config.coupling.weighting,
-                                                       config.coupling.solid_velocity});
-    map_spheres();
-    saltation_.set_floor_height(pipe_bottom_y_m(config));
-    saltation_.update(spheres_->spheres(), 0.0);
-  }
+}
+
+void PipeSimulation::sample_particles() {
+  if (spheres_) statistics_.sample(spheres_->spheres(), time_s());
 }
 
 void PipeSimulation::map_spheres() {
@@ -232,9 +239,14 @@ void PipeSimulation::check_fluid(const lbm::PipeStepTotals& totals) const {
 }
 
 void PipeSimulation::restore_state(PipeSimulationState state) {
-  if (spheres_)
-    throw std::invalid_argument("restore_state: a 3D checkpoint does not yet hold the spheres' "
-                                "state; a run with spheres cannot be restored");
+  const std::size_t sphere_count = spheres_ ? spheres_->spheres().size() : 0;
+  if (state.spheres.size() != sphere_count)
+    throw std::invalid_argument("restore_state: " + std::to_string(state.spheres.size()) +
+                                " spheres for a run with " + std::to_string(sphere_count));
+  if (!state.loads.empty() && state.loads.size() != sphere_count)
+    throw std::invalid_argument("restore_state: " + std::to_string(state.loads.size()) +
+                                " sphere loads for a run with " + std::to_string(sphere_count) +
+                                " spheres");
   lbm::PipeLattice& lattice = fluid_.current();
   const std::size_t cells = lattice.cells();
   if (state.populations.size() != lbm::D3Q19::kQ * cells)
@@ -246,6 +258,12 @@ void PipeSimulation::restore_state(PipeSimulationState state) {
     throw std::invalid_argument("restore_state: " + std::to_string(state.wall_model_velocity.size()) +
                                 " near-wall model velocities for a run whose model has " +
                                 std::to_string(model_bins) + " radial bins");
+  // Built first: a bad contact history (repeated keys) throws before anything changes.
+  std::optional<dem::SphereSystem> restored;
+  if (spheres_)
+    restored.emplace(dem::SphereSystem::restore(sphere_dem_parameters(config_),
+                                                std::move(state.spheres),
+                                                std::move(state.contact_history), state.dem_time_s));
   if (wall_model_) update_wall_model(state.wall_model_velocity);
   for (int i = 0; i < lbm::D3Q19::kQ; ++i)
     std::copy_n(state.populations.begin() + static_cast<std::ptrdiff_t>(i * cells), cells,
@@ -257,6 +275,14 @@ void PipeSimulation::restore_state(PipeSimulationState state) {
   step_count_ = state.step_count;
   macroscopic_step_ = -1;
   whole_step_ = -1;
+  saltation_.restore(std::move(state.saltation));
+  statistics_ = std::move(state.statistics);
+  if (spheres_) {
+    spheres_ = std::move(restored);
+    loads_ = std::move(state.loads);
+    dem_substeps_ = state.dem_substeps;
+    map_spheres();  // the cover map observers read between steps; step() redoes it
+  }
 }
 
 const lbm::PipeMacroscopic& PipeSimulation::macroscopic() {

@@ -15,6 +15,7 @@
 
 #include "engine/core/units.hpp"
 #include "engine/dem/sphere_system.hpp"
+#include "engine/diag/particle_statistics.hpp"
 #include "engine/diag/saltation_tracker.hpp"
 #include "engine/imb/sphere_coupling.hpp"
 #include "engine/lbm/body_force_drive.hpp"
@@ -54,6 +55,15 @@ struct PipeSimulationState {
   double last_bulk_velocity = 0;
   // The near-wall model's state (its radial bins' mean velocities); empty without one.
   std::vector<double> wall_model_velocity;
+  // The spheres: only when the run has them (has_particles()), sized as its spheres. The
+  // coupling's cover map is a function of the positions and is rebuilt from them.
+  std::vector<dem::Sphere> spheres;
+  std::vector<dem::SphereContactHistoryEntry> contact_history;
+  double dem_time_s = 0;
+  int dem_substeps = 0;
+  std::vector<imb::SphereLoad> loads;  // last_loads(), lattice units
+  std::vector<diag::SaltationRecord> saltation;
+  diag::ParticleStatistics statistics;
 };
 
 // Over several ranks each holds one slab of x-planes (engine/core/axis_slabs.hpp)
@@ -94,9 +104,13 @@ class PipeSimulation {
   int dem_substeps() const { return dem_substeps_; }
   // Which spheres saltated: lowest point more than h_s above the pipe's lowest point.
   const diag::SaltationTracker& saltation() const { return saltation_; }
+  // The spheres' velocity statistics, sampled by sample_particles() each output interval.
+  void sample_particles();
+  const diag::ParticleStatistics& particle_statistics() const { return statistics_; }
 
-  // Collective (the ghost planes are refilled); throws std::invalid_argument
-  // for populations that do not fill this rank's slab.
+  // Collective (the ghost planes are refilled); throws std::invalid_argument,
+  // changing nothing, for populations that do not fill this rank's slab or
+  // another number of spheres than this run's.
   void restore_state(PipeSimulationState state);
 
   // This rank's macroscopic fields in lattice units, computed once per step on demand.
@@ -133,6 +147,7 @@ class PipeSimulation {
   std::vector<imb::SphereLoad> loads_;
   int dem_substeps_ = 0;
   diag::SaltationTracker saltation_;
+  diag::ParticleStatistics statistics_;
 };
 
 }  // namespace pf::sim

@@ -42,8 +42,8 @@ std::vector<dem::Sphere> initial_spheres(const SimulationConfig& config) {
   const double bottom_m = pipe_bottom_y_m(config);
   const double mid_plane_z_m = pipe_dem_domain(config).axis_yz_m.y();
   std::vector<dem::Sphere> spheres;
-  if (p.layout == ParticleLayout::kBedRow) {
-    if (p.count <= 0) return {};
+  if (p.layout == ParticleLayout::kBedRow || p.layout == ParticleLayout::kFeed) {
+    if (!has_particles(config)) return {};
     // The 2D row's placement gives the axial positions and ids.
     for (const dem::Disk& disk : dem::place_row_on_bottom(bed_row(config))) {
       dem::Sphere s = dem::make_sphere(disk.id, disk.radius_m, p.density_kg_m3);
@@ -57,7 +57,7 @@ std::vector<dem::Sphere> initial_spheres(const SimulationConfig& config) {
   for (const DiskSpec& spec : p.disks) {
     dem::Sphere s = dem::make_sphere(id++, 0.5 * spec.diameter_m, p.density_kg_m3);
     s.position_m = {spec.x_m, bottom_m + spec.y_m, mid_plane_z_m + spec.z_m};
-    s.velocity_m_s = {spec.vx_m_s, spec.vy_m_s, 0.0};
+    s.velocity_m_s = {spec.vx_m_s, spec.vy_m_s, spec.vz_m_s};
     spheres.push_back(s);
   }
   return spheres;

@@ -21,9 +21,9 @@ dem::SphereDemParameters sphere_dem_parameters(const SimulationConfig& config);
 // are measured from.
 double pipe_bottom_y_m(const SimulationConfig& config);
 
-// bed_row: count equal spheres resting on the pipe bottom on the vertical
+// bed_row and feed: equal spheres resting on the pipe bottom on the vertical
 // mid-plane (centre r above the lowest point), numbered 1..count from
-// upstream as the 2D row; kExplicit: each DiskSpec, y from the pipe bottom, z
+// upstream as the 2D row (bed_row()); kExplicit: each DiskSpec, y from the pipe bottom, z
 // from the mid-plane. Empty without particles.
 std::vector<dem::Sphere> initial_spheres(const SimulationConfig& config);
 

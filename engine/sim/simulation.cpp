@@ -35,6 +35,11 @@ int fluid_cells_x(const SimulationConfig& config) {
   return config.pipe.ends == PipeEnds::kWalls ? pipe + kEndWallColumns : pipe;
 }
 
+int feed_count(const SimulationConfig& config) {
+  const double period_m = dem_parameters(config).domain.length_m;
+  return std::max(1, static_cast<int>(std::lround(period_m / config.particles.feed_spacing_m)));
+}
+
 dem::BedRow bed_row(const SimulationConfig& config) {
   const ParticlesConfig& p = config.particles;
   dem::BedRow row;
@@ -44,6 +49,11 @@ dem::BedRow bed_row(const SimulationConfig& config) {
   row.thickness_m = config.lattice.thickness_m;
   row.first_centre_x_m = p.first_x_m;
   row.surface_gap_m = p.gap_radii * row.radius_m;
+  if (p.layout == ParticleLayout::kFeed) {
+    // Evenly over the period, so that the gap across the periodic seam is the same as the others.
+    row.count = feed_count(config);
+    row.surface_gap_m = dem_parameters(config).domain.length_m / row.count - p.diameter_m;
+  }
   return row;
 }
 
@@ -65,14 +75,15 @@ bool has_particles(const SimulationConfig& config) {
     case ParticleLayout::kBedRow: return p.count > 0;
     case ParticleLayout::kExplicit: return !p.disks.empty();
     case ParticleLayout::kBed: return has_bed_amount(p);
+    case ParticleLayout::kFeed: return true;
   }
   return false;
 }
 
 std::vector<dem::Disk> initial_disks(const SimulationConfig& config) {
   const ParticlesConfig& p = config.particles;
-  if (p.layout == ParticleLayout::kBedRow) {
-    if (p.count == 0) return {};
+  if (p.layout == ParticleLayout::kBedRow || p.layout == ParticleLayout::kFeed) {
+    if (!has_particles(config)) return {};
     return dem::place_row_on_bottom(bed_row(config));
   }
   if (p.layout == ParticleLayout::kBed) {
@@ -107,14 +118,28 @@ dem::DemParameters dem_parameters(const SimulationConfig& config) {
 // Before placing: a row longer than the pipe is one problem, not one per disk beyond its end.
 std::optional<std::string> row_too_long(const SimulationConfig& config) {
   const ParticlesConfig& p = config.particles;
-  if (p.layout != ParticleLayout::kBedRow || p.count <= 0) return std::nullopt;
-  const double needed_m = dem::row_length_m(bed_row(config));
+  const bool feed = p.layout == ParticleLayout::kFeed;
+  if (!feed && (p.layout != ParticleLayout::kBedRow || p.count <= 0)) return std::nullopt;
+  const dem::BedRow row = bed_row(config);
   const double length_m = dem_parameters(config).domain.length_m;
-  if (needed_m <= length_m) return std::nullopt;
   std::ostringstream message;
-  message << "the row needs " << needed_m << " m, the pipe has " << length_m << " m (" << p.count
-          << " disks of " << p.diameter_m << " m, gap_radii = " << p.gap_radii
-          << ", first_x_m = " << p.first_x_m << "): lower particles.count, gap_radii or first_x_m";
+  if (feed && *row.surface_gap_m < 0.0) {
+    message << "feed_spacing_m = " << p.feed_spacing_m << " puts " << row.count << " beads of "
+            << p.diameter_m << " m into the " << length_m << " m period, " << length_m / row.count
+            << " m apart: closer than their diameter; raise particles.feed_spacing_m";
+    return message.str();
+  }
+  const double needed_m = dem::row_length_m(row);
+  if (needed_m <= length_m) return std::nullopt;
+  message << "the row needs " << needed_m << " m, the pipe has " << length_m << " m (" << row.count
+          << " disks of " << p.diameter_m << " m, ";
+  if (feed) {
+    message << (length_m / row.count) << " m apart as fed, first_x_m = " << p.first_x_m
+            << "): lower first_x_m to at most " << length_m / row.count - row.radius_m << " m";
+  } else {
+    message << "gap_radii = " << p.gap_radii << ", first_x_m = " << p.first_x_m
+            << "): lower particles.count, gap_radii or first_x_m";
+  }
   return message.str();
 }
 

@@ -178,9 +178,12 @@ std::vector<std::string> validate_particles(const SimulationConfig& config);
 // Whether the configuration asks for any particle (a count, a list or a bed's amount).
 bool has_particles(const SimulationConfig& config);
 bool has_bed_amount(const ParticlesConfig& particles);
-// The bed_row layout's row (disks, or in pipe3d the spheres' axial positions), and the one
-// problem of a row longer than the pipe, before any particle is placed.
+// The bed_row or feed layout's row (disks, or in pipe3d the spheres' axial positions), and the
+// one problem of a row longer than the pipe (or, fed, closer than a diameter), before any
+// particle is placed.
 dem::BedRow bed_row(const SimulationConfig& config);
+// The feed layout's count: the period over particles.feed_spacing_m, rounded, at least 1.
+int feed_count(const SimulationConfig& config);
 std::optional<std::string> row_too_long(const SimulationConfig& config);
 
 }  // namespace pf::sim

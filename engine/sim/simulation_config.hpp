@@ -80,9 +80,12 @@ struct DiskSpec {
   double diameter_m = 0.02;
   double vx_m_s = 0, vy_m_s = 0;
   double z_m = 0;  // pipe3d only: across the pipe from its vertical mid-plane (0: on the axis)
+  double vz_m_s = 0;  // pipe3d only
 };
 
-enum class ParticleLayout { kBedRow, kExplicit, kBed };
+// kFeed: equal beads on the bottom spaced as a feed puts them into the pipe, a bed_row whose
+// count and gap follow from the spacing and the pipe's period (docs/method.md section 6).
+enum class ParticleLayout { kBedRow, kExplicit, kBed, kFeed };
 
 struct ParticlesConfig {
   int count = 0;                   // kBedRow: number of equal disks on the bottom wall
@@ -91,6 +94,8 @@ struct ParticlesConfig {
   ParticleLayout layout = ParticleLayout::kBedRow;
   double gap_radii = 1.0;  // surface gap between neighbours, in radii (docs/method.md section 6)
   double first_x_m = 0.1;          // centre of particle 1
+  // kFeed: centre-to-centre spacing of the beads as fed (the lab's 25 beads over 4 m).
+  double feed_spacing_m = 0.16;
   std::vector<DiskSpec> disks;     // kExplicit
   // kBed: count above (0: bed_height_m or solid_fraction), sizes and seed here; density and
   // thickness come from this config.

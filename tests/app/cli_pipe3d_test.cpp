@@ -2,7 +2,8 @@
 // the run writes flow.csv and summary.json with the D3Q19 lattice's size;
 // check states the memory a scene needs and refuses one that would not fit
 // (the bytes are 2 x 19 + 4 doubles per lattice cell: pipe_simulation.hpp),
-// and what pipe3d does not carry yet is refused with the key named.
+// what pipe3d does not carry is refused with the key named, and spheres write
+// the particle outputs of 2D disks.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -68,13 +69,52 @@ TEST(CliPipe3d, CheckRefusesALatticeThatDoesNotFitInMemory) {
   EXPECT_NE(r.output.find("216116544000 bytes"), std::string::npos) << r.output;
 }
 
-TEST(CliPipe3d, RefusesParticlesAndTakesTheWallModel) {
-  const std::string scene = write_temp_file("particles_pipe3d.yaml", kSmallPipe);
-  auto r = run_pipeflow("check " + scene + " --set particles.count=2");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("geometry pipe3d carries water only"), std::string::npos) << r.output;
-  r = run_pipeflow("check " + scene + " --set fluid.wall_model=mixing_length");
+TEST(CliPipe3d, TakesTheWallModel) {
+  const std::string scene = write_temp_file("wall_model_pipe3d.yaml", kSmallPipe);
+  const auto r = run_pipeflow("check " + scene + " --set fluid.wall_model=mixing_length");
   EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+// Spheres in the 3D pipe write what 2D disks write: particles.csv (the 2D columns, y from
+// the pipe's bottom, then z_m, vz_m_s, fz_N and the other spin components) and summary.json's
+// particle and saltation results, in the keys sweeps and studies read.
+TEST(CliPipe3d, RunWithSpheresWritesTheParticleOutputs) {
+  const std::string scene = write_temp_file("spheres_pipe3d.yaml", testing::kSmallPipeWithSpheres);
+  const std::string out = scene + ".run";
+  const auto r = run_pipeflow("run " + scene + " --quiet --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = read_text(out + "/particles.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "time_s,id,x_m,y_m,vx_m_s,vy_m_s,omega_rad_s,fx_N,fy_N,lift_m,saltated,z_m,vz_m_s,"
+            "fz_N,omega_x_rad_s,omega_y_rad_s");
+  EXPECT_EQ(testing::count_lines(out + "/particles.csv"), 1 + 5 * 2);  // 5 samples of 2 spheres
+  EXPECT_NE(csv.find("\n0,1,0.004,0.004,"), std::string::npos) << csv.substr(0, 400);
+  const auto summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  ASSERT_EQ(summary["particles"].size(), 2u);
+  EXPECT_EQ(summary["particles"][1]["id"], 2);
+  EXPECT_DOUBLE_EQ(summary["particles"][1]["diameter_m"].get<double>(), 0.008);
+  EXPECT_EQ(summary["saltation_count"], 0);
+  EXPECT_GT(summary["dem_substeps_per_step"].get<int>(), 1);
+  // Carried downstream by the pumped flow from rest.
+  EXPECT_GT(summary["mean_particle_vx_m_s"].get<double>(), 0.0);
+  EXPECT_TRUE(summary.contains("stable_particle_vx_m_s"));
+}
+
+TEST(CliPipe3d, TheLabSceneInThreeDimensionsPassesCheck) {
+  const auto r = run_pipeflow(std::string("check ") + PIPEFLOW_SOURCE_DIR + "/scenes/pipe3d-lab.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("250 x 52 x 52 D3Q19 lattice"), std::string::npos) << r.output;
+}
+
+TEST(CliPipe3d, CheckRefusesASphereThroughTheWallWithItsKey) {
+  const std::string scene = write_temp_file("wall_sphere_pipe3d.yaml", kSmallPipe);
+  const auto r = run_pipeflow(
+      "check " + scene +
+      " --set 'particles={layout: list, diameter_m: 0.008, disks: [{x_m: 0.01, y_m: 0.004, "
+      "diameter_m: 0.008, z_m: 0.005}]}'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("particles: sphere 1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cuts the pipe wall"), std::string::npos) << r.output;
 }
 
 }  // namespace

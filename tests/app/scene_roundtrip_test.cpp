@@ -2,12 +2,14 @@
 // reloaded from that text, echoed again: the same (issue 6).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "app/scene_error.hpp"
 #include "app/scene_json.hpp"
 #include "app/scene_loader.hpp"
+#include "engine/sim/simulation.hpp"
 
 namespace pf::app {
 namespace {
@@ -21,10 +23,45 @@ void expect_round_trip(const std::string& path) {
 }
 
 TEST(SceneRoundTrip, EveryShippedSceneRoundTrips) {
-  for (const char* name : {"validation.yaml", "pipe-water.yaml", "flow-sweep-d12-v1.0.yaml",
-                           "flow-sweep-d12-v3.0.yaml", "settling-yu.yaml",
-                           "settling-wan-turek.yaml"})
-    expect_round_trip(std::string(PIPEFLOW_SOURCE_DIR) + "/scenes/" + name);
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(PIPEFLOW_SOURCE_DIR) + "/scenes"))
+    if (entry.path().extension() == ".yaml") expect_round_trip(entry.path().string());
+}
+
+// The lab's validation in 3D (scenes/pipe3d-lab.yaml): three 20 mm spheres fed 0.16 m apart into
+// the 0.5 m period, evenly (0.5 / 3 m apart), with the 2D lab scene's spheres and contacts.
+TEST(SceneRoundTrip, ThePipe3dLabSceneIsTheLabsSetUp) {
+  const Scene lab = load_scene(std::string(PIPEFLOW_SOURCE_DIR) + "/scenes/pipe3d-lab.yaml");
+  const Scene lab_2d = load_scene(std::string(PIPEFLOW_SOURCE_DIR) + "/scenes/validation-lab.yaml");
+  const sim::SimulationConfig& c = lab.simulation;
+  EXPECT_EQ(c.geometry, sim::Geometry::kPipe3d);
+  EXPECT_EQ(c.particles.layout, sim::ParticleLayout::kFeed);
+  EXPECT_EQ(sim::feed_count(c), 3);
+  EXPECT_DOUBLE_EQ(c.lattice.dx_m, 0.002);
+  EXPECT_DOUBLE_EQ(c.drive.target_bulk_velocity_m_s, 1.0);
+  const nlohmann::json a = scene_to_json(lab), b = scene_to_json(lab_2d);
+  EXPECT_EQ(a["contact"], b["contact"]);
+  for (const char* key : {"diameter_m", "density_kg_m3", "first_x_m", "saltation_threshold_diameters"})
+    EXPECT_EQ(a["particles"][key], b["particles"][key]) << key;
+  EXPECT_EQ(a["pipe"], b["pipe"]);
+  EXPECT_LE(lab.run.duration_s, 0.1);  // a few minutes by default; --set run.duration_s for more
+}
+
+TEST(SceneRoundTrip, SphereListWithZRoundTrips) {
+  const Scene s = load_scene_text(R"(geometry: pipe3d
+pipe: {length_m: 0.1, diameter_m: 0.05}
+lattice: {dx_m: 0.002, dt_s: 1.0e-4}
+particles:
+  layout: list
+  disks:
+    - {x_m: 0.02, y_m: 0.01, diameter_m: 0.01, z_m: 0.005, vz_m_s: 0.1}
+    - {x_m: 0.05, y_m: 0.025, diameter_m: 0.008}
+)",
+                                  "spheres.yaml");
+  ASSERT_EQ(s.simulation.particles.disks.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.simulation.particles.disks[0].z_m, 0.005);
+  EXPECT_DOUBLE_EQ(s.simulation.particles.disks[0].vz_m_s, 0.1);
+  const nlohmann::json echo = scene_to_json(s);
+  EXPECT_EQ(scene_to_json(load_scene_text(echo.dump(), "echo")), echo);
 }
 
 TEST(SceneRoundTrip, ExplicitDiskListRoundTrips) {
@@ -91,6 +128,44 @@ TEST(SceneValidation, DiskOutsideThePipeIsRefused) {
   const auto p = problems_of("particles:\n  layout: list\n  disks: [{x_m: 0.1, y_m: 0.2, diameter_m: 0.01}]\n");
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].key_path, "particles");
+}
+
+// 3D spheres are checked as 2D disks are, in the pipe's geometry, each problem at the
+// particles key with its line.
+TEST(SceneValidation, SpheresThroughTheWallOrOverlappingAreRefused) {
+  const std::string pipe = "geometry: pipe3d\npipe: {length_m: 0.1, diameter_m: 0.05}\n"
+                           "lattice: {dx_m: 0.002, dt_s: 1.0e-4}\n";
+  auto p = problems_of(pipe + "particles:\n  layout: list\n  disks: [{x_m: 0.02, y_m: 0.01, "
+                              "diameter_m: 0.01, z_m: 0.02}]\n");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].key_path, "particles");
+  EXPECT_EQ(p[0].line, 5);  // where the particles mapping starts
+  EXPECT_NE(p[0].message.find("cuts the pipe wall"), std::string::npos) << p[0].message;
+  p = problems_of(pipe + "particles:\n  layout: list\n  disks: [{x_m: 0.02, y_m: 0.01, "
+                         "diameter_m: 0.01}, {x_m: 0.025, y_m: 0.01, diameter_m: 0.01}]\n");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].message.find("overlap"), std::string::npos) << p[0].message;
+  p = problems_of(pipe + "particles: {count: 12, diameter_m: 0.01}\n");  // 12 x 15 mm > 0.1 m
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].message.find("the row needs"), std::string::npos) << p[0].message;
+  p = problems_of(pipe + "particles: {count: 2, layout: bed}\n");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].message.find("bed is 2D only"), std::string::npos) << p[0].message;
+}
+
+TEST(SceneValidation, ZOfA2dDiskAndACountBesideAFeedAreRefused) {
+  auto p = problems_of("particles:\n  layout: list\n  disks: [{x_m: 0.1, y_m: 0.05, "
+                       "diameter_m: 0.01, z_m: 0.01}]\n");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].key_path, "particles.disks[0].z_m");
+  EXPECT_NE(p[0].message.find("geometry: pipe3d"), std::string::npos) << p[0].message;
+  p = problems_of("particles: {layout: feed, count: 3}\n");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].key_path, "particles.count");
+  p = problems_of("particles: {layout: feed, feed_spacing_m: 0.015}\n");  // 33 beads of 20 mm
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].message.find("closer than their diameter"), std::string::npos) << p[0].message;
+  EXPECT_TRUE(problems_of("particles: {layout: feed, feed_spacing_m: 0.16}\n").empty());
 }
 
 TEST(SceneValidation, NonPositiveStiffnessIsRefused) {

@@ -159,5 +159,155 @@ TEST(PipeCheckpoint, ForeignSceneOtherLatticeAndDamageAreRefused) {
   EXPECT_EQ(fresh.step_count(), 0);
 }
 
+// Spheres in a pumped pipe, 16 cells across, 24 along (cut between the two
+// ranks' slabs): two side by side across the bottom, which the curved wall
+// presses together (a pair contact and two wall contacts, springs loaded as
+// one is pushed along), and one thrown up off the bottom, which saltates; the
+// statistics are sampled every 5 steps.
+SimulationConfig sphere_pipe() {
+  SimulationConfig c;
+  c.geometry = Geometry::kPipe3d;
+  c.pipe.length_m = 0.024;
+  c.pipe.diameter_m = 0.016;
+  c.lattice.dx_m = 1e-3;
+  c.lattice.dt_s = 1e-3;
+  c.fluid.viscosity_m2_s = 1e-4;
+  c.fluid.wall_model = lbm::WallModel::kMixingLength;
+  c.initial_flow.velocity_m_s = 0.02;
+  c.initial_flow.velocity_is_bulk = true;
+  c.initial_flow.perturbation = 0.05;
+  c.drive.mode = lbm::DriveMode::kBulkVelocity;
+  c.drive.target_bulk_velocity_m_s = 0.02;
+  c.drive.response_time_s = 0.05;
+  c.particles.layout = ParticleLayout::kExplicit;
+  c.particles.contact.rolling_model = dem::RollingResistanceModel::elastic_plastic;
+  c.particles.contact.rolling_friction = 0.1;
+  const double d = 0.006;
+  // Centres R - r = 5 mm from the axis, 3 mm either side of the mid-plane: 6 mm apart.
+  c.particles.disks = {{0.006, 0.004, d, 0.01, 0, 0.003}, {0.006, 0.004, d, 0, 0, -0.003},
+                       {0.016, 0.006, d, 0, 0.05, 0.001, 0.01}};
+  return c;
+}
+
+struct SphereOutcome {
+  Outcome fluid;
+  std::vector<double> spheres;  // every double of every sphere's state
+  std::vector<double> history;  // keys and springs
+  std::vector<double> diagnostics;  // loads, saltation records, statistics
+};
+
+void sample_every_fifth(PipeSimulation& s) {
+  if (s.step_count() % 5 == 0) s.sample_particles();
+}
+
+SphereOutcome sphere_outcome(const PipeSimulation& s) {
+  SphereOutcome o{outcome(s), {}, {}, {}};
+  for (const dem::Sphere& sphere : s.spheres()->spheres()) {
+    for (const Eigen::Vector3d* v :
+         {&sphere.position_m, &sphere.velocity_m_s, &sphere.omega_rad_s, &sphere.hydro_force_N,
+          &sphere.hydro_torque_N_m, &sphere.contact_force_N, &sphere.contact_torque_N_m})
+      o.spheres.insert(o.spheres.end(), v->data(), v->data() + 3);
+    o.spheres.insert(o.spheres.end(), sphere.orientation.coeffs().data(),
+                     sphere.orientation.coeffs().data() + 4);
+  }
+  for (const dem::SphereContactHistoryEntry& e : s.spheres()->history().entries()) {
+    o.history.insert(o.history.end(), {double(e.key.first_id), double(e.key.second_id)});
+    o.history.insert(o.history.end(), e.tangential_spring_m.data(), e.tangential_spring_m.data() + 3);
+    o.history.insert(o.history.end(), e.rolling_spring_torque_N_m.data(),
+                     e.rolling_spring_torque_N_m.data() + 3);
+  }
+  for (const imb::SphereLoad& l : s.last_loads()) {
+    o.diagnostics.insert(o.diagnostics.end(), l.force.begin(), l.force.end());
+    o.diagnostics.insert(o.diagnostics.end(), l.torque.begin(), l.torque.end());
+  }
+  for (const diag::SaltationRecord& r : s.saltation().records())
+    o.diagnostics.insert(o.diagnostics.end(), {double(r.id), double(r.saltated), double(r.order),
+                                               r.first_saltation_time_s, r.max_lift_m});
+  const diag::ParticleStatistics& stats = s.particle_statistics();
+  for (const std::vector<double>* v :
+       {&stats.sum_vx_m_s(), &stats.times_s(), &stats.swarm_vx_m_s()})
+    o.diagnostics.insert(o.diagnostics.end(), v->begin(), v->end());
+  o.diagnostics.push_back(s.dem_substeps());
+  o.diagnostics.push_back(s.spheres()->time_s());
+  return o;
+}
+
+void expect_same(const SphereOutcome& a, const SphereOutcome& b) {
+  expect_same(a.fluid, b.fluid);
+  EXPECT_EQ(a.spheres, b.spheres);
+  EXPECT_EQ(a.history, b.history);
+  EXPECT_EQ(a.diagnostics, b.diagnostics);
+}
+
+// Reference: the uninterrupted one-rank run; tolerance zero. At the checkpoint the
+// springs are loaded (history entries exist) and the thrown sphere has saltated, so the
+// file must carry them for the rest to match.
+TEST(PipeCheckpoint, WithSpheresResumeIsBitIdenticalAlsoFromTwoRanks) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  SphereOutcome full;
+  {
+    PipeSimulation s(sphere_pipe());
+    for (int i = 0; i < kSteps; ++i) {
+      s.step();
+      sample_every_fifth(s);
+    }
+    full = sphere_outcome(s);
+  }
+  for (int write_ranks : {1, 2}) {
+    const std::string path = temp_path("spheres_" + std::to_string(write_ranks) + ".ck");
+    std::size_t contacts_at_checkpoint = 0;
+    int saltated_at_checkpoint = 0;
+    testing::run_on_thread_ring(write_ranks, [&](SlabCommunicator& comm) {
+      omp_set_num_threads(1);
+      PipeSimulation s(sphere_pipe(), comm);
+      for (int i = 0; i < kSteps / 2; ++i) {
+        s.step();
+        sample_every_fifth(s);
+      }
+      write_pipe_checkpoint(path, s, meta_of("scene-a"));
+      if (comm.is_first()) {
+        contacts_at_checkpoint = s.spheres()->history().size();
+        saltated_at_checkpoint = s.saltation().saltation_count();
+      }
+    });
+    EXPECT_GE(contacts_at_checkpoint, 3u);
+    EXPECT_GE(saltated_at_checkpoint, 1);
+    PipeSimulation s(sphere_pipe());
+    restore_pipe_checkpoint(path, s, meta_of("scene-a"));
+    for (int i = kSteps / 2; i < kSteps; ++i) {
+      s.step();
+      sample_every_fifth(s);
+    }
+    SCOPED_TRACE(write_ranks);
+    expect_same(full, sphere_outcome(s));
+  }
+  omp_set_num_threads(before);
+}
+
+// A checkpoint with other spheres (or none) than the scene's is refused, the run unchanged.
+TEST(PipeCheckpoint, OtherSpheresAreRefused) {
+  const std::string path = temp_path("spheres_refuse.ck");
+  {
+    PipeSimulation s(sphere_pipe());
+    s.step();
+    write_pipe_checkpoint(path, s, meta_of("scene-a"));
+  }
+  SimulationConfig fewer = sphere_pipe();
+  fewer.particles.disks.pop_back();
+  PipeSimulation two(fewer);
+  EXPECT_THROW(restore_pipe_checkpoint(path, two, meta_of("scene-a")), CheckpointError);
+  SimulationConfig larger = sphere_pipe();
+  larger.particles.disks[2].diameter_m = 0.0061;
+  PipeSimulation other(larger);
+  EXPECT_THROW(restore_pipe_checkpoint(path, other, meta_of("scene-a")), CheckpointError);
+  SimulationConfig water = sphere_pipe();
+  water.particles.disks.clear();
+  PipeSimulation none(water);
+  EXPECT_THROW(restore_pipe_checkpoint(path, none, meta_of("scene-a")), CheckpointError);
+  EXPECT_EQ(two.step_count(), 0);
+  EXPECT_EQ(other.step_count(), 0);
+}
+
 }  // namespace
 }  // namespace pf::sim

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -244,6 +245,104 @@ TEST(PipeSpheres, SaltationIsMeasuredFromThePipeBottom) {
   EXPECT_EQ(records[2].first_saltation_time_s, 0.0);
   EXPECT_NEAR(records[2].max_lift_m, 0.2 * kDiameter, 1e-12);
   EXPECT_EQ(s.saltation().saltation_count(), 1);
+}
+
+}  // namespace
+}  // namespace pf::sim
+
+namespace pf::sim {
+namespace {
+
+// The feed layout (docs/method.md section 6): beads spaced as fed, evenly over
+// the period, the count the period over the spacing, rounded. Reference: that
+// rule; 24 mm over 7 mm is 3.43, so 3 beads 8 mm apart (surface gap 2 mm), on
+// the pipe bottom as a bed_row, at the same axial positions as the 2D row.
+TEST(PipeSpheres, FeedLayoutSpacesTheBeadsEvenlyOverThePeriod) {
+  SimulationConfig c = sphere_pipe(0);
+  c.particles.layout = ParticleLayout::kFeed;
+  c.particles.feed_spacing_m = 0.007;
+  c.particles.first_x_m = 0.004;
+  EXPECT_EQ(feed_count(c), 3);
+  const std::vector<dem::Sphere> spheres = initial_spheres(c);
+  ASSERT_EQ(spheres.size(), 3u);
+  const std::vector<dem::Disk> disks = initial_disks(c);
+  ASSERT_EQ(disks.size(), 3u);
+  for (std::size_t k = 0; k < spheres.size(); ++k) {
+    EXPECT_NEAR(spheres[k].position_m.x(), 0.004 + 0.008 * k, 1e-15);
+    EXPECT_EQ(spheres[k].position_m.x(), disks[k].position_m.x());
+    EXPECT_NEAR(spheres[k].position_m.y(), pipe_bottom_y_m(c) + 0.5 * kDiameter, 1e-15);
+  }
+  EXPECT_TRUE(validate_spheres(c).empty());
+  c.particles.feed_spacing_m = 0.005;  // 5 beads 4.8 mm apart: closer than 6 mm
+  ASSERT_EQ(validate_spheres(c).size(), 1u);
+  EXPECT_NE(validate_spheres(c)[0].find("closer than their diameter"), std::string::npos);
+  c.particles.feed_spacing_m = 0.007;
+  c.particles.first_x_m = 0.007;  // the last bead's far edge at 0.007 + 0.016 + 0.003 > 0.024
+  ASSERT_EQ(validate_spheres(c).size(), 1u);
+  EXPECT_NE(validate_spheres(c)[0].find("lower first_x_m"), std::string::npos);
+}
+
+// The moments of the populations as they are (macroscopic() gives them streamed, as the next
+// collision sees them).
+lbm::PipeMacroscopic initial_fields(const PipeSimulation& s) {
+  using L = lbm::D3Q19;
+  const lbm::PipeLattice& lattice = s.fluid().current();
+  lbm::PipeMacroscopic m;
+  for (std::vector<double>* field : {&m.rho, &m.ux, &m.uy, &m.uz}) field->assign(lattice.cells(), 0.0);
+  for (std::size_t c = 0; c < lattice.cells(); ++c) {
+    double rho = 0, momentum[3] = {0, 0, 0};
+    for (int i = 0; i < L::kQ; ++i) {
+      const double f = lattice.direction(i)[c];
+      rho += f;
+      for (int a = 0; a < 3; ++a) momentum[a] += f * L::kC[i][a];
+    }
+    if (rho == 0.0) continue;
+    m.rho[c] = rho;
+    m.ux[c] = momentum[0] / rho;
+    m.uy[c] = momentum[1] / rho;
+    m.uz[c] = momentum[2] / rho;
+  }
+  return m;
+}
+
+// The fluid inside the spheres at the start (initial_flow.inside_particles, as
+// in 2D): u = (1 - eps) u_profile + eps u_sphere in every covered cell. In still
+// water a sphere moving at v gives each covered cell eps v: the fully covered
+// cell at its centre v, every cell at most v, the uncovered ones 0, and
+// sum(u_x) / v = sum(eps) is the sphere's volume in cells (reference: that
+// definition; tolerance 1e-12 relative per cell for the equilibrium's moments'
+// round-off, and 1e-6 on the sum, the accuracy of the fractions' sum in
+// sphere_cell_volume_test). With `profile` the water inside stays at rest.
+TEST(PipeSpheres, FluidInsideASphereStartsWithItsVelocity) {
+  SimulationConfig c = sphere_pipe(0);
+  c.particles.layout = ParticleLayout::kExplicit;
+  const double v = 0.01;
+  c.particles.disks = {{0.012, 0.008, kDiameter, v, 0.0, 0.001, -0.5 * v}};
+  PipeSimulation s(c);
+  const double v_lattice = s.units().velocity_to_lattice(v);
+  const lbm::PipeMacroscopic m = initial_fields(s);
+  double covered = 0;
+  std::size_t cells = 0;
+  for (std::size_t k = 0; k < m.ux.size(); ++k) {
+    if (std::abs(m.ux[k]) < 1e-15) continue;  // the equilibrium's round-off on water at rest
+    ++cells;
+    covered += m.ux[k] / v_lattice;
+    EXPECT_NEAR(m.uz[k], -0.5 * m.ux[k], 1e-12 * v_lattice);
+    EXPECT_LE(m.ux[k], v_lattice * (1 + 1e-12));
+  }
+  const Eigen::Vector3d centre = s.spheres()->spheres()[0].position_m / kDx;
+  const std::size_t centre_cell = s.fluid().current().index(
+      static_cast<int>(centre.x()), static_cast<int>(centre.y()), static_cast<int>(centre.z()));
+  EXPECT_NEAR(m.ux[centre_cell], v_lattice, 1e-12 * v_lattice);
+  const double volume = std::numbers::pi / 6 * std::pow(kDiameter / kDx, 3);
+  std::printf("fluid inside a moving sphere: %zu covered cells, sum eps %.9f, volume %.9f\n",
+              cells, covered, volume);
+  EXPECT_NEAR(covered, volume, 1e-6 * volume);
+  c.initial_flow.fluid_inside_particles = FluidInsideParticles::kProfile;
+  PipeSimulation at_rest(c);
+  const lbm::PipeMacroscopic still = initial_fields(at_rest);
+  EXPECT_TRUE(std::all_of(still.ux.begin(), still.ux.end(),
+                          [](double u) { return std::abs(u) < 1e-15; }));
 }
 
 }  // namespace
