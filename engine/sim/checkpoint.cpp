@@ -130,11 +130,11 @@ void parse_meta(Cursor& c, CheckpointMeta& meta) {
   meta.particle_count = static_cast<std::size_t>(c.get<std::uint64_t>());
 }
 
-void parse_particles(Cursor& c, SimulationState& s) {
+void parse_particles(Cursor& c, DiskRunState& s) {
   s.dem_time_s = c.get<double>();
   s.dem_substeps = c.get<std::int32_t>();
-  s.disks.resize(c.get_count(kDiskBytes));
-  for (dem::Disk& d : s.disks) {
+  s.bodies.resize(c.get_count(kDiskBytes));
+  for (dem::Disk& d : s.bodies) {
     d.id = c.get<std::int32_t>();
     d.position_m = c.get_vector();
     d.velocity_m_s = c.get_vector();
@@ -162,8 +162,8 @@ void parse_particles(Cursor& c, SimulationState& s) {
     l.fy = c.get<double>();
     l.torque = c.get<double>();
   }
-  if (!s.loads.empty() && s.loads.size() != s.disks.size())
-    c.corrupt(std::to_string(s.loads.size()) + " loads for " + std::to_string(s.disks.size()) +
+  if (!s.loads.empty() && s.loads.size() != s.bodies.size())
+    c.corrupt(std::to_string(s.loads.size()) + " loads for " + std::to_string(s.bodies.size()) +
               " disks");
 }
 
@@ -222,12 +222,12 @@ ParsedCheckpoint parse_checkpoint(const std::string& path, bool meta_only) {
       out.state.last_bulk_velocity = c.get<double>();
       out.state.row_relaxation = c.get_doubles();
     } else if (tag == kParticlesTag) {
-      parse_particles(c, out.state);
+      parse_particles(c, out.state.particles);
       out.has_particles = true;
     } else if (tag == kSaltationTag) {
-      out.state.saltation = parse_saltation(c);
+      out.state.particles.saltation = parse_saltation(c);
     } else if (tag == kStatisticsTag) {
-      out.state.statistics = parse_statistics(c);
+      out.state.particles.statistics = parse_statistics(c);
     } else {
       c.corrupt("unknown section");
     }
@@ -259,7 +259,7 @@ ParsedCheckpoint parse_checkpoint(const std::string& path, bool meta_only) {
     if (!(tau > 0.5)) inconsistent("a per-row relaxation time is not above 1/2");
   }
   if (out.has_particles != (out.meta.particle_count > 0) ||
-      out.state.disks.size() != out.meta.particle_count)
+      out.state.particles.bodies.size() != out.meta.particle_count)
     inconsistent("the particle section does not hold the header's particle count");
   out.state.step_count = out.meta.step_count;
   return out;
@@ -274,8 +274,8 @@ std::optional<std::string> restored_disk_problem(const SimulationState& state,
   if (!simulation.particles()) return std::nullopt;
   const auto scene_disks = simulation.particles()->disks();
   const dem::Domain& domain = simulation.particles()->parameters().domain;
-  for (std::size_t k = 0; k < state.disks.size() && k < scene_disks.size(); ++k) {
-    const dem::Disk& d = state.disks[k];
+  for (std::size_t k = 0; k < state.particles.bodies.size() && k < scene_disks.size(); ++k) {
+    const dem::Disk& d = state.particles.bodies[k];
     const dem::Disk& scene = scene_disks[k];
     const std::string name = "disk " + std::to_string(k + 1);
     if (d.id != scene.id || d.radius_m != scene.radius_m || d.thickness_m != scene.thickness_m ||

@@ -28,8 +28,7 @@ struct ParsedPipeCheckpoint {
   std::vector<double> populations;  // the whole pipe's
   double drive_integral = 0, drive_acceleration = 0, last_bulk_velocity = 0;
   std::vector<double> wall_model_velocity;
-  // The spheres, their history and loads, saltation and statistics (populations stay above).
-  PipeSimulationState particles;
+  SphereRunState particles;
 };
 
 std::string spheres_section(const PipeSimulation& simulation) {
@@ -70,11 +69,11 @@ std::string spheres_section(const PipeSimulation& simulation) {
   return b.bytes();
 }
 
-void parse_spheres(Cursor& c, PipeSimulationState& s) {
+void parse_spheres(Cursor& c, SphereRunState& s) {
   s.dem_time_s = c.get<double>();
   s.dem_substeps = c.get<std::int32_t>();
-  s.spheres.resize(c.get_count(kSphereBytes));
-  for (dem::Sphere& sphere : s.spheres) {
+  s.bodies.resize(c.get_count(kSphereBytes));
+  for (dem::Sphere& sphere : s.bodies) {
     sphere.id = c.get<std::int32_t>();
     sphere.position_m = c.get_vector3();
     sphere.velocity_m_s = c.get_vector3();
@@ -101,21 +100,21 @@ void parse_spheres(Cursor& c, PipeSimulationState& s) {
     for (double& f : l.force) f = c.get<double>();
     for (double& t : l.torque) t = c.get<double>();
   }
-  if (!s.loads.empty() && s.loads.size() != s.spheres.size())
-    c.corrupt(std::to_string(s.loads.size()) + " loads for " + std::to_string(s.spheres.size()) +
+  if (!s.loads.empty() && s.loads.size() != s.bodies.size())
+    c.corrupt(std::to_string(s.loads.size()) + " loads for " + std::to_string(s.bodies.size()) +
               " spheres");
 }
 
 // A checkpoint of this scene holds the scene's own spheres (ids, sizes and masses never change
 // in a run) at finite states with their centres inside the pipe: as the 2D checkpoint's disks,
 // guarded against a file written to do harm, not only against accidents.
-std::optional<std::string> restored_sphere_problem(const PipeSimulationState& state,
+std::optional<std::string> restored_sphere_problem(const SphereRunState& state,
                                                    const PipeSimulation& simulation) {
   if (!simulation.spheres()) return std::nullopt;
   const auto scene = simulation.spheres()->spheres();
   const dem::PipeDomain& domain = simulation.spheres()->parameters().domain;
-  for (std::size_t k = 0; k < state.spheres.size() && k < scene.size(); ++k) {
-    const dem::Sphere& s = state.spheres[k];
+  for (std::size_t k = 0; k < state.bodies.size() && k < scene.size(); ++k) {
+    const dem::Sphere& s = state.bodies[k];
     const std::string name = "sphere " + std::to_string(k + 1);
     if (s.id != scene[k].id || s.radius_m != scene[k].radius_m || s.mass_kg != scene[k].mass_kg ||
         s.inertia_kg_m2 != scene[k].inertia_kg_m2)
@@ -263,15 +262,16 @@ CheckpointMeta restore_pipe_checkpoint(const std::string& path, PipeSimulation& 
                           " lattice, this scene has " + std::to_string(slab.global_planes) +
                           " x " + std::to_string(fluid.n()) + " x " + std::to_string(fluid.n()));
   const std::size_t spheres = simulation.spheres() ? simulation.spheres()->spheres().size() : 0;
-  if (parsed.particles.spheres.size() != spheres)
+  if (parsed.particles.bodies.size() != spheres)
     throw CheckpointError("checkpoint " + path + " holds " +
-                          std::to_string(parsed.particles.spheres.size()) +
+                          std::to_string(parsed.particles.bodies.size()) +
                           " spheres, this scene has " + std::to_string(spheres));
   if (const auto problem = restored_sphere_problem(parsed.particles, simulation))
     throw CheckpointError("checkpoint " + path + " is corrupt: " + *problem);
   // This rank's planes of every row of every direction.
   const std::size_t rows = std::size_t(fluid.n()) * fluid.n();
-  PipeSimulationState state = std::move(parsed.particles);
+  PipeSimulationState state;
+  state.particles = std::move(parsed.particles);
   state.populations.reserve(lbm::D3Q19::kQ * rows * slab.planes);
   for (std::size_t i = 0; i < lbm::D3Q19::kQ; ++i)
     for (std::size_t row = 0; row < rows; ++row) {

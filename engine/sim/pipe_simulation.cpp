@@ -239,14 +239,10 @@ void PipeSimulation::check_fluid(const lbm::PipeStepTotals& totals) const {
 }
 
 void PipeSimulation::restore_state(PipeSimulationState state) {
-  const std::size_t sphere_count = spheres_ ? spheres_->spheres().size() : 0;
-  if (state.spheres.size() != sphere_count)
-    throw std::invalid_argument("restore_state: " + std::to_string(state.spheres.size()) +
-                                " spheres for a run with " + std::to_string(sphere_count));
-  if (!state.loads.empty() && state.loads.size() != sphere_count)
-    throw std::invalid_argument("restore_state: " + std::to_string(state.loads.size()) +
-                                " sphere loads for a run with " + std::to_string(sphere_count) +
-                                " spheres");
+  if (const std::string problem =
+          state.particles.count_problem(spheres_ ? spheres_->spheres().size() : 0, "spheres");
+      !problem.empty())
+    throw std::invalid_argument("restore_state: " + problem);
   lbm::PipeLattice& lattice = fluid_.current();
   const std::size_t cells = lattice.cells();
   if (state.populations.size() != lbm::D3Q19::kQ * cells)
@@ -262,8 +258,9 @@ void PipeSimulation::restore_state(PipeSimulationState state) {
   std::optional<dem::SphereSystem> restored;
   if (spheres_)
     restored.emplace(dem::SphereSystem::restore(sphere_dem_parameters(config_),
-                                                std::move(state.spheres),
-                                                std::move(state.contact_history), state.dem_time_s));
+                                                std::move(state.particles.bodies),
+                                                std::move(state.particles.contact_history),
+                                                state.particles.dem_time_s));
   if (wall_model_) update_wall_model(state.wall_model_velocity);
   for (int i = 0; i < lbm::D3Q19::kQ; ++i)
     std::copy_n(state.populations.begin() + static_cast<std::ptrdiff_t>(i * cells), cells,
@@ -275,12 +272,12 @@ void PipeSimulation::restore_state(PipeSimulationState state) {
   step_count_ = state.step_count;
   macroscopic_step_ = -1;
   whole_step_ = -1;
-  saltation_.restore(std::move(state.saltation));
-  statistics_ = std::move(state.statistics);
+  saltation_.restore(std::move(state.particles.saltation));
+  statistics_ = std::move(state.particles.statistics);
   if (spheres_) {
     spheres_ = std::move(restored);
-    loads_ = std::move(state.loads);
-    dem_substeps_ = state.dem_substeps;
+    loads_ = std::move(state.particles.loads);
+    dem_substeps_ = state.particles.dem_substeps;
     map_spheres();  // the cover map observers read between steps; step() redoes it
   }
 }

@@ -21,6 +21,7 @@
 #include "engine/lbm/body_force_drive.hpp"
 #include "engine/lbm/pipe_fluid_solver.hpp"
 #include "engine/lbm/pipe_wall_model.hpp"
+#include "engine/sim/particle_run_state.hpp"
 #include "engine/sim/phase_timers.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/sim/simulation_config.hpp"
@@ -55,15 +56,9 @@ struct PipeSimulationState {
   double last_bulk_velocity = 0;
   // The near-wall model's state (its radial bins' mean velocities); empty without one.
   std::vector<double> wall_model_velocity;
-  // The spheres: only when the run has them (has_particles()), sized as its spheres. The
-  // coupling's cover map is a function of the positions and is rebuilt from them.
-  std::vector<dem::Sphere> spheres;
-  std::vector<dem::SphereContactHistoryEntry> contact_history;
-  double dem_time_s = 0;
-  int dem_substeps = 0;
-  std::vector<imb::SphereLoad> loads;  // last_loads(), lattice units
-  std::vector<diag::SaltationRecord> saltation;
-  diag::ParticleStatistics statistics;
+  // Spheres only when the run has them (has_particles()). The coupling's cover map is a
+  // function of their positions and is rebuilt from them.
+  SphereRunState particles;
 };
 
 // Over several ranks each holds one slab of x-planes (engine/core/axis_slabs.hpp)

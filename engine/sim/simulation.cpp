@@ -251,12 +251,10 @@ void Simulation::restore_state(SimulationState state) {
   if (state.precision != fluid_.precision())
     throw std::invalid_argument("restore_state: the populations were stored in another precision "
                                 "than this run's fluid.precision");
-  const std::size_t disks = dem_ ? dem_->disks().size() : 0;
-  if (state.disks.size() != disks) {
-    std::ostringstream msg;
-    msg << "restore_state: " << state.disks.size() << " disks for a run with " << disks;
-    throw std::invalid_argument(msg.str());
-  }
+  if (const std::string problem =
+          state.particles.count_problem(dem_ ? dem_->disks().size() : 0, "disks");
+      !problem.empty())
+    throw std::invalid_argument("restore_state: " + problem);
   if (state.row_relaxation.size() != static_cast<std::size_t>(fluid_.ny())) {
     std::ostringstream msg;
     msg << "restore_state: " << state.row_relaxation.size()
@@ -266,8 +264,10 @@ void Simulation::restore_state(SimulationState state) {
   // Built first: a bad contact history (repeated keys) throws before anything changes.
   std::optional<dem::DemSystem> restored;
   if (dem_) {
-    restored.emplace(dem::DemSystem::restore(dem_parameters(config_), std::move(state.disks),
-                                             std::move(state.contact_history), state.dem_time_s));
+    restored.emplace(dem::DemSystem::restore(dem_parameters(config_),
+                                             std::move(state.particles.bodies),
+                                             std::move(state.particles.contact_history),
+                                             state.particles.dem_time_s));
   }
   fluid_.restore_stored_populations(std::move(state.populations));
   if (wall_model_) wall_model_->restore(state.row_relaxation);
@@ -278,12 +278,12 @@ void Simulation::restore_state(SimulationState state) {
   last_bulk_velocity_ = state.last_bulk_velocity;
   step_count_ = state.step_count;
   macroscopic_step_ = -1;
-  saltation_.restore(std::move(state.saltation));
-  statistics_ = std::move(state.statistics);
+  saltation_.restore(std::move(state.particles.saltation));
+  statistics_ = std::move(state.particles.statistics);
   if (dem_) {
     dem_ = std::move(restored);
-    loads_ = std::move(state.loads);
-    dem_substeps_ = state.dem_substeps;
+    loads_ = std::move(state.particles.loads);
+    dem_substeps_ = state.particles.dem_substeps;
     map_particles();  // the cover map observers read between steps; step() redoes it
   }
 }

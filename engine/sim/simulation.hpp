@@ -14,6 +14,7 @@
 #include "engine/lbm/flow_diagnostics.hpp"
 #include "engine/lbm/fluid_solver.hpp"
 #include "engine/lbm/initial_profile.hpp"
+#include "engine/sim/particle_run_state.hpp"
 #include "engine/sim/phase_timers.hpp"
 #include "engine/sim/simulation_config.hpp"
 
@@ -33,14 +34,7 @@ struct SimulationState {
   double drive_acceleration = 0;
   double last_bulk_velocity = 0;  // lattice units
   std::vector<double> row_relaxation;  // the fluid's per-row base tau (wall model), ny values
-  // Particles: only when the run has them (has_particles()), sized as its disks.
-  std::vector<dem::Disk> disks;
-  std::vector<dem::ContactHistoryEntry> contact_history;
-  double dem_time_s = 0;
-  int dem_substeps = 0;
-  std::vector<imb::BodyLoad> loads;  // last_loads(), lattice units
-  std::vector<diag::SaltationRecord> saltation;
-  diag::ParticleStatistics statistics;
+  DiskRunState particles;  // disks only when the run has them (has_particles())
 };
 
 // Flow diagnostics in SI units at one instant.

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "tests/app/cli_runner.hpp"
 #include "tests/app/small_pipe3d_scene.hpp"
@@ -78,6 +80,38 @@ TEST(CliPipe3d, RunInterruptedOnTwoRanksResumesOnOneToTheSameFlowCsv) {
   EXPECT_EQ(summary["status"], "completed");
   EXPECT_EQ(summary["steps"], 30000);
   EXPECT_FALSE(std::filesystem::exists(stopped + "/checkpoint.pfck"));
+}
+
+// With spheres: a run stopped by SIGINT resumes to the uninterrupted run's particles.csv,
+// flow.csv and particle results, byte for byte (reference: that run; tolerance zero): the
+// checkpoint carries the spheres, their springs, saltation and statistics.
+TEST(CliPipe3d, RunWithSpheresInterruptedResumesToTheSameOutputs) {
+  const std::string scene = write_temp_file("resume_spheres_pipe3d.yaml", testing::kSmallPipeWithSpheres);
+  const std::string straight = scene + ".straight", stopped = scene + ".stopped";
+  // 10 000 steps (about 7 s on one core), so that the interrupt after the first rows comes mid-run.
+  const std::vector<std::string> settings = {"--quiet", "--set", "run.duration_s=1",
+                                             "--set", "output.interval_s=0.01"};
+  std::filesystem::remove_all(straight);
+  std::filesystem::remove_all(stopped);
+  std::string joined;
+  for (const std::string& s : settings) joined += " " + s;
+  ASSERT_EQ(run_pipeflow("run " + scene + joined + " --out " + straight).exit_code, 0);
+  std::vector<std::string> arguments = {"run", scene, "--out", stopped};
+  arguments.insert(arguments.end(), settings.begin(), settings.end());
+  EXPECT_EQ(testing::run_and_interrupt(testing::pipeflow_binary(), arguments,
+                                       stopped + "/particles.csv", 6),
+            130);
+  ASSERT_TRUE(std::filesystem::exists(stopped + "/checkpoint.pfck"));
+  const auto resumed = run_pipeflow("resume " + stopped + " --quiet");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  for (const char* file : {"particles.csv", "flow.csv"})
+    EXPECT_TRUE(read_text(stopped + "/" + file) == read_text(straight + "/" + file)) << file;
+  const auto a = nlohmann::json::parse(read_text(stopped + "/summary.json"));
+  const auto b = nlohmann::json::parse(read_text(straight + "/summary.json"));
+  EXPECT_EQ(a["status"], "completed");
+  for (const char* key : {"particles", "saltation_count", "mean_particle_vx_m_s",
+                          "stable_particle_vx_m_s", "stable_velocity_rule"})
+    EXPECT_EQ(a[key], b[key]) << key;
 }
 
 // A 2D scene under mpirun would be run whole by every rank, each writing the same files: it is

@@ -165,18 +165,13 @@ TEST(PipeCheckpoint, ForeignSceneOtherLatticeAndDamageAreRefused) {
 // one is pushed along), and one thrown up off the bottom, which saltates; the
 // statistics are sampled every 5 steps.
 SimulationConfig sphere_pipe() {
-  SimulationConfig c;
-  c.geometry = Geometry::kPipe3d;
-  c.pipe.length_m = 0.024;
+  // The small pumped pipe's LES and pump, wider, at tau0 = 0.8 and with the near-wall model.
+  SimulationConfig c = testing::small_pumped_pipe(0.024);
   c.pipe.diameter_m = 0.016;
-  c.lattice.dx_m = 1e-3;
   c.lattice.dt_s = 1e-3;
   c.fluid.viscosity_m2_s = 1e-4;
   c.fluid.wall_model = lbm::WallModel::kMixingLength;
   c.initial_flow.velocity_m_s = 0.02;
-  c.initial_flow.velocity_is_bulk = true;
-  c.initial_flow.perturbation = 0.05;
-  c.drive.mode = lbm::DriveMode::kBulkVelocity;
   c.drive.target_bulk_velocity_m_s = 0.02;
   c.drive.response_time_s = 0.05;
   c.particles.layout = ParticleLayout::kExplicit;
