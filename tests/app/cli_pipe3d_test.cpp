@@ -8,6 +8,8 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
 
 #include "tests/app/cli_runner.hpp"
 #include "tests/app/small_pipe3d_scene.hpp"
@@ -98,6 +100,31 @@ TEST(CliPipe3d, RunWithSpheresWritesTheParticleOutputs) {
   // Carried downstream by the pumped flow from rest.
   EXPECT_GT(summary["mean_particle_vx_m_s"].get<double>(), 0.0);
   EXPECT_TRUE(summary.contains("stable_particle_vx_m_s"));
+}
+
+// A sweep of a sphere scene reads the 3D summaries as the 2D ones: lighter spheres are
+// carried faster (reference: the drag is the same, the inertia less; no tolerance, an order).
+TEST(CliPipe3d, SweepOfASphereSceneWritesItsParticleResults) {
+  const std::string scene = write_temp_file("sweep_spheres_pipe3d.yaml", testing::kSmallPipeWithSpheres);
+  const std::string out = scene + ".sweep";
+  const auto r = run_pipeflow("sweep " + scene +
+                              " --vary particles.density_kg_m3=2000,2650 --jobs 2 --quiet --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream csv(read_text(out + "/sweep.csv"));
+  std::string header, light, heavy;
+  std::getline(csv, header);
+  std::getline(csv, light);
+  std::getline(csv, heavy);
+  const auto column = [](const std::string& row, int k) {
+    std::istringstream cells(row);
+    std::string cell;
+    for (int i = 0; i <= k; ++i) std::getline(cells, cell, ',');
+    return cell;
+  };
+  ASSERT_EQ(column(header, 6), "mean_particle_vx_m_s");
+  EXPECT_EQ(column(light, 2), "completed");
+  EXPECT_GT(std::stod(column(light, 6)), std::stod(column(heavy, 6)));
+  EXPECT_GT(std::stod(column(heavy, 6)), 0.0);
 }
 
 TEST(CliPipe3d, TheLabSceneInThreeDimensionsPassesCheck) {
