@@ -304,6 +304,34 @@ const lbm::PipeMacroscopic& PipeSimulation::whole_macroscopic() {
   return whole_;
 }
 
+double PipeSimulation::fluid_velocity_at_bead_top(const lbm::PipeMacroscopic& m) {
+  if (!spheres_ || spheres_->spheres().empty()) return 0.0;
+  double diameter_m = 0;
+  for (const dem::Sphere& s : spheres_->spheres()) diameter_m = std::max(diameter_m, 2.0 * s.radius_m);
+  const int n = fluid_.n();
+  const int j = std::min(n - 1, static_cast<int>(units_.length_to_lattice(pipe_bottom_y_m(config_) +
+                                                                          diameter_m)));
+  // The mid-plane: the one cell column on it, or the two either side when it runs between.
+  const double axis_z = fluid_.cross_section().centre;
+  const int k0 = static_cast<int>(std::floor(axis_z - 0.5));
+  const int k1 = axis_z - 0.5 == k0 ? k0 : k0 + 1;
+  const std::span<const std::size_t> covered = coupling_->covered_cells();
+  const lbm::PipeLattice& lattice = fluid_.current();
+  const std::size_t nx = static_cast<std::size_t>(fluid_.nx());
+  constexpr bool kSum[2] = {false, false};
+  std::vector<double> planes(2 * nx, 0.0);  // per plane: sum u_x, cells
+  for (std::size_t x = 0; x < nx; ++x)
+    for (int k = k0; k <= k1; ++k) {
+      if (!fluid_.is_fluid(j, k)) continue;
+      const std::size_t c = lattice.index(static_cast<int>(x), j, k);
+      if (std::binary_search(covered.begin(), covered.end(), c)) continue;
+      planes[2 * x] += m.ux[c];
+      planes[2 * x + 1] += 1.0;
+    }
+  const std::vector<double> t = axis_totals(fluid_.communicator(), fluid_.slab(), planes, 2, kSum);
+  return t[1] > 0 ? units_.velocity_to_si(t[0] / t[1]) : 0.0;
+}
+
 FlowSample PipeSimulation::sample() {
   const lbm::PipeMacroscopic& m = macroscopic();
   // Per plane over the cells in order, then the planes in global order
@@ -334,6 +362,7 @@ FlowSample PipeSimulation::sample() {
   s.drive_acceleration_m_s2 = units_.acceleration_to_si(fluid_.body_acceleration()[0]);
   s.pressure_gradient_Pa_m = -rho * s.drive_acceleration_m_s2;
   s.drive_wall_shear_Pa = 0.25 * rho * s.drive_acceleration_m_s2 * config_.pipe.diameter_m;
+  s.fluid_vx_at_bead_top_m_s = fluid_velocity_at_bead_top(m);
   return s;
 }
 

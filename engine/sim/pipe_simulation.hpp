@@ -114,7 +114,10 @@ class PipeSimulation {
   const lbm::PipeMacroscopic& whole_macroscopic();
   // Bulk velocity is the mean u_x over the fluid cells (the area mean of the
   // cross-section); the drive's wall shear is rho a D / 4 by the force balance
-  // on the pipe's fluid. The same on every rank; collective.
+  // on the pipe's fluid; with spheres, the fluid at the largest sphere's top
+  // as in 2D: the mean u_x along the pipe at height d above its lowest point on
+  // the vertical mid-plane, over the cells no sphere covers. The same on every
+  // rank; collective.
   FlowSample sample();
 
  private:
@@ -123,6 +126,7 @@ class PipeSimulation {
   void map_spheres();
   void advance_spheres();
   void check_spheres() const;
+  double fluid_velocity_at_bead_top(const lbm::PipeMacroscopic& m);
 
   SimulationConfig config_;
   UnitConverter units_;

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/imb/sphere_cell_volume.hpp"
 #include "engine/sim/pipe_simulation.hpp"
 #include "engine/sim/pipe_spheres.hpp"
 #include "tests/engine/lbm/thread_ring_communicator.hpp"
@@ -175,6 +176,7 @@ TEST(PipeSpheres, DragOnAHeldSphereGrowsWithTheFlow) {
 struct SphereOutcome {
   std::vector<double> state;  // position, velocity, omega, loads
   double bulk = 0;
+  double bead_top = 0;  // the fluid's u_x at the sphere's top (sample())
 };
 
 SphereOutcome pumped_run(SlabCommunicator& comm) {
@@ -187,6 +189,7 @@ SphereOutcome pumped_run(SlabCommunicator& comm) {
                                        sphere.omega_rad_s[a], s.last_loads()[0].force[a],
                                        s.last_loads()[0].torque[a]});
   out.bulk = s.last_bulk_velocity();
+  out.bead_top = s.sample().fluid_vx_at_bead_top_m_s;
   return out;
 }
 
@@ -194,6 +197,7 @@ void expect_same(const SphereOutcome& a, const SphereOutcome& b) {
   ASSERT_EQ(a.state.size(), b.state.size());
   for (std::size_t i = 0; i < a.state.size(); ++i) EXPECT_EQ(a.state[i], b.state[i]) << i;
   EXPECT_EQ(a.bulk, b.bulk);
+  EXPECT_EQ(a.bead_top, b.bead_top);
 }
 
 // Reference: the one-rank, one-thread run; tolerance zero.
@@ -343,6 +347,50 @@ TEST(PipeSpheres, FluidInsideASphereStartsWithItsVelocity) {
   const lbm::PipeMacroscopic still = initial_fields(at_rest);
   EXPECT_TRUE(std::all_of(still.ux.begin(), still.ux.end(),
                           [](double u) { return std::abs(u) < 1e-15; }));
+}
+
+}  // namespace
+}  // namespace pf::sim
+
+namespace pf::sim {
+namespace {
+
+// flow.csv's fluid_vx_at_bead_top_m_s in 3D, as 2D's: the mean u_x along the
+// pipe in the row of cells at height d above the pipe's lowest point on the
+// vertical mid-plane (the two columns either side of it), over the cells the
+// sphere does not touch. Reference: that mean computed here from the fields and
+// the sphere-cell fractions; tolerance 1e-12 relative (the order of the sums).
+TEST(PipeSpheres, FluidAtTheBeadTopIsTheMidPlaneRowOverUncoveredCells) {
+  SimulationConfig c = sphere_pipe(0.02);
+  c.particles.fixed = true;
+  PipeSimulation s(c);
+  for (int k = 0; k < 20; ++k) s.step();
+  const FlowSample sample = s.sample();
+  const lbm::PipeMacroscopic& m = s.macroscopic();
+  const dem::Sphere& sphere = s.spheres()->spheres()[0];
+  const Eigen::Vector3d centre = sphere.position_m / kDx;
+  const double r = sphere.radius_m / kDx;
+  const int j = static_cast<int>((pipe_bottom_y_m(c) + kDiameter) / kDx);
+  const int n = s.fluid().n();  // 18: the mid-plane runs between columns 8 and 9
+  double sum = 0;
+  int cells = 0;
+  for (int x = 0; x < s.fluid().nx(); ++x)
+    for (int k : {n / 2 - 1, n / 2}) {
+      if (imb::sphere_cell_fraction(x - centre.x(), j - centre.y(), k - centre.z(), r) > 0) continue;
+      sum += m.ux[s.fluid().current().index(x, j, k)];
+      ++cells;
+    }
+  const double expected = s.units().velocity_to_si(sum / cells);
+  std::printf("fluid at the bead top: %.6g m/s over %d cells (bulk %.4g m/s)\n",
+              sample.fluid_vx_at_bead_top_m_s, cells, sample.bulk_velocity_m_s);
+  EXPECT_EQ(n, 18);
+  EXPECT_LT(cells, 2 * s.fluid().nx());  // the sphere's top reaches into the row
+  EXPECT_GT(expected, 0.0);
+  EXPECT_NEAR(sample.fluid_vx_at_bead_top_m_s, expected, 1e-12 * expected);
+  SimulationConfig water = c;
+  water.particles.count = 0;
+  PipeSimulation without(water);
+  EXPECT_EQ(without.sample().fluid_vx_at_bead_top_m_s, 0.0);
 }
 
 }  // namespace
