@@ -312,8 +312,8 @@ void check_particles(MapReader& root, const Scene& s) {
   for (const std::string& message : problems) root.problem("particles", message);
 }
 
-// What geometry: pipe3d does not carry yet, and whether its lattice fits in memory. Returns
-// false when the pipe itself is refused (its spheres are then not checked against it).
+// What geometry: pipe3d does not carry (end walls), and whether its lattice fits in memory.
+// Returns false for end walls: the spheres' checks would only say the same again.
 bool check_pipe3d(MapReader& root, const Scene& s) {
   const sim::SimulationConfig& c = s.simulation;
   if (c.pipe.ends == sim::PipeEnds::kWalls) {
@@ -330,7 +330,7 @@ bool check_pipe3d(MapReader& root, const Scene& s) {
                              c.lattice.dx_m, std::round(c.pipe.length_m / c.lattice.dx_m),
                              std::ceil(size.diameter) + 2, std::ceil(size.diameter) + 2, size.bytes,
                              size.bytes / (1 << 30), available, available / (1 << 30)));
-  return size.bytes <= available;
+  return true;
 }
 
 void check_consistency(MapReader& root, const Scene& s) {
