@@ -1,6 +1,7 @@
 // The time loop of one run (see simulation.hpp).
 #include "engine/sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -37,7 +38,11 @@ int fluid_cells_x(const SimulationConfig& config) {
 
 int feed_count(const SimulationConfig& config) {
   const double period_m = dem_parameters(config).domain.length_m;
-  return std::max(1, static_cast<int>(std::lround(period_m / config.particles.feed_spacing_m)));
+  // Clamped before the conversion: a spacing of 1e-300 m must give a refusal (closer than a
+  // diameter), not an int overflow.
+  constexpr double kMaxFed = 100000;  // particles.count's own limit
+  return static_cast<int>(
+      std::clamp(std::round(period_m / config.particles.feed_spacing_m), 1.0, kMaxFed));
 }
 
 dem::BedRow bed_row(const SimulationConfig& config) {

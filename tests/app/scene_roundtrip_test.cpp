@@ -166,6 +166,9 @@ TEST(SceneValidation, ZOfA2dDiskAndACountBesideAFeedAreRefused) {
   ASSERT_EQ(p.size(), 1u);
   EXPECT_NE(p[0].message.find("closer than their diameter"), std::string::npos) << p[0].message;
   EXPECT_TRUE(problems_of("particles: {layout: feed, feed_spacing_m: 0.16}\n").empty());
+  p = problems_of("particles: {layout: feed, feed_spacing_m: 1.0e-300}\n");  // no int overflow
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].message.find("closer than their diameter"), std::string::npos) << p[0].message;
 }
 
 TEST(SceneValidation, NonPositiveStiffnessIsRefused) {
