@@ -87,6 +87,22 @@ PipeSimulation::PipeSimulation(const SimulationConfig& config, SlabCommunicator&
   profile.centreline_velocity =
       initial_centreline_velocity(init, units_, lbm::pipe_power_law_bulk_ratio(init.exponent));
   lbm::pipe_power_law_fields(profile, fluid_, macroscopic_);
+  if (has_particles(config)) {
+    if (const auto problems = validate_spheres(config); !problems.empty()) {
+      std::string message = problems.front();
+      for (std::size_t k = 1; k < problems.size(); ++k) message += "; " + problems[k];
+      throw std::invalid_argument(message);
+    }
+    spheres_.emplace(sphere_dem_parameters(config), initial_spheres(config));
+    coupling_.emplace(fluid_, imb::SphereImbParameters{config.coupling.weighting,
+                                                       config.coupling.solid_velocity});
+    map_spheres();
+    saltation_.set_floor_height(pipe_bottom_y_m(config));
+    saltation_.update(spheres_->spheres(), 0.0);
+    // As in 2D (FluidInsideParticles): the fluid under a sphere starts with the sphere.
+    if (init.fluid_inside_particles == FluidInsideParticles::kParticleVelocity)
+      coupling_->blend_solid_velocity(solids_, macroscopic_.ux, macroscopic_.uy, macroscopic_.uz);
+  }
   fluid_.initialize_equilibrium(macroscopic_.rho, macroscopic_.ux, macroscopic_.uy, macroscopic_.uz);
   std::vector<double> planes(fluid_.nx(), 0.0);
   const std::size_t nx = static_cast<std::size_t>(fluid_.nx());
@@ -102,19 +118,10 @@ PipeSimulation::PipeSimulation(const SimulationConfig& config, SlabCommunicator&
     // The first step already sees the eddy viscosity of the initial profile.
     update_wall_model(initial_bin_velocity(*wall_model_, macroscopic_, comm, fluid_.slab()));
   }
-  if (has_particles(config)) {
-    if (const auto problems = validate_spheres(config); !problems.empty()) {
-      std::string message = problems.front();
-      for (std::size_t k = 1; k < problems.size(); ++k) message += "; " + problems[k];
-      throw std::invalid_argument(message);
-    }
-    spheres_.emplace(sphere_dem_parameters(config), initial_spheres(config));
-    coupling_.emplace(fluid_, imb::SphereImbParameters{config.coupling.weighting,
-                                                       config.coupling.solid_velocity});
-    map_spheres();
-    saltation_.set_floor_height(pipe_bottom_y_m(config));
-    saltation_.update(spheres_->spheres(), 0.0);
-  }
+}
+
+void PipeSimulation::sample_particles() {
+  if (spheres_) statistics_.sample(spheres_->spheres(), time_s());
 }
 
 void PipeSimulation::map_spheres() {
@@ -232,9 +239,10 @@ void PipeSimulation::check_fluid(const lbm::PipeStepTotals& totals) const {
 }
 
 void PipeSimulation::restore_state(PipeSimulationState state) {
-  if (spheres_)
-    throw std::invalid_argument("restore_state: a 3D checkpoint does not yet hold the spheres' "
-                                "state; a run with spheres cannot be restored");
+  if (const std::string problem =
+          state.particles.count_problem(spheres_ ? spheres_->spheres().size() : 0, "spheres");
+      !problem.empty())
+    throw std::invalid_argument("restore_state: " + problem);
   lbm::PipeLattice& lattice = fluid_.current();
   const std::size_t cells = lattice.cells();
   if (state.populations.size() != lbm::D3Q19::kQ * cells)
@@ -246,6 +254,13 @@ void PipeSimulation::restore_state(PipeSimulationState state) {
     throw std::invalid_argument("restore_state: " + std::to_string(state.wall_model_velocity.size()) +
                                 " near-wall model velocities for a run whose model has " +
                                 std::to_string(model_bins) + " radial bins");
+  // Built first: a bad contact history (repeated keys) throws before anything changes.
+  std::optional<dem::SphereSystem> restored;
+  if (spheres_)
+    restored.emplace(dem::SphereSystem::restore(sphere_dem_parameters(config_),
+                                                std::move(state.particles.bodies),
+                                                std::move(state.particles.contact_history),
+                                                state.particles.dem_time_s));
   if (wall_model_) update_wall_model(state.wall_model_velocity);
   for (int i = 0; i < lbm::D3Q19::kQ; ++i)
     std::copy_n(state.populations.begin() + static_cast<std::ptrdiff_t>(i * cells), cells,
@@ -257,6 +272,14 @@ void PipeSimulation::restore_state(PipeSimulationState state) {
   step_count_ = state.step_count;
   macroscopic_step_ = -1;
   whole_step_ = -1;
+  saltation_.restore(std::move(state.particles.saltation));
+  statistics_ = std::move(state.particles.statistics);
+  if (spheres_) {
+    spheres_ = std::move(restored);
+    loads_ = std::move(state.particles.loads);
+    dem_substeps_ = state.particles.dem_substeps;
+    map_spheres();  // the cover map observers read between steps; step() redoes it
+  }
 }
 
 const lbm::PipeMacroscopic& PipeSimulation::macroscopic() {
@@ -279,6 +302,34 @@ const lbm::PipeMacroscopic& PipeSimulation::whole_macroscopic() {
   gather_rows_to_first(comm, fluid_.slab(), rows, local.uz, whole_.uz);
   whole_step_ = step_count_;
   return whole_;
+}
+
+double PipeSimulation::fluid_velocity_at_bead_top(const lbm::PipeMacroscopic& m) {
+  if (!spheres_ || spheres_->spheres().empty()) return 0.0;
+  double diameter_m = 0;
+  for (const dem::Sphere& s : spheres_->spheres()) diameter_m = std::max(diameter_m, 2.0 * s.radius_m);
+  const int n = fluid_.n();
+  const int j = std::min(n - 1, static_cast<int>(units_.length_to_lattice(pipe_bottom_y_m(config_) +
+                                                                          diameter_m)));
+  // The mid-plane: the one cell column on it, or the two either side when it runs between.
+  const double axis_z = fluid_.cross_section().centre;
+  const int k0 = static_cast<int>(std::floor(axis_z - 0.5));
+  const int k1 = axis_z - 0.5 == k0 ? k0 : k0 + 1;
+  const std::span<const std::size_t> covered = coupling_->covered_cells();
+  const lbm::PipeLattice& lattice = fluid_.current();
+  const std::size_t nx = static_cast<std::size_t>(fluid_.nx());
+  constexpr bool kSum[2] = {false, false};
+  std::vector<double> planes(2 * nx, 0.0);  // per plane: sum u_x, cells
+  for (std::size_t x = 0; x < nx; ++x)
+    for (int k = k0; k <= k1; ++k) {
+      if (!fluid_.is_fluid(j, k)) continue;
+      const std::size_t c = lattice.index(static_cast<int>(x), j, k);
+      if (std::binary_search(covered.begin(), covered.end(), c)) continue;
+      planes[2 * x] += m.ux[c];
+      planes[2 * x + 1] += 1.0;
+    }
+  const std::vector<double> t = axis_totals(fluid_.communicator(), fluid_.slab(), planes, 2, kSum);
+  return t[1] > 0 ? units_.velocity_to_si(t[0] / t[1]) : 0.0;
 }
 
 FlowSample PipeSimulation::sample() {
@@ -311,6 +362,7 @@ FlowSample PipeSimulation::sample() {
   s.drive_acceleration_m_s2 = units_.acceleration_to_si(fluid_.body_acceleration()[0]);
   s.pressure_gradient_Pa_m = -rho * s.drive_acceleration_m_s2;
   s.drive_wall_shear_Pa = 0.25 * rho * s.drive_acceleration_m_s2 * config_.pipe.diameter_m;
+  s.fluid_vx_at_bead_top_m_s = fluid_velocity_at_bead_top(m);
   return s;
 }
 

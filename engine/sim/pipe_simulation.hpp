@@ -15,11 +15,13 @@
 
 #include "engine/core/units.hpp"
 #include "engine/dem/sphere_system.hpp"
+#include "engine/diag/particle_statistics.hpp"
 #include "engine/diag/saltation_tracker.hpp"
 #include "engine/imb/sphere_coupling.hpp"
 #include "engine/lbm/body_force_drive.hpp"
 #include "engine/lbm/pipe_fluid_solver.hpp"
 #include "engine/lbm/pipe_wall_model.hpp"
+#include "engine/sim/particle_run_state.hpp"
 #include "engine/sim/phase_timers.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/sim/simulation_config.hpp"
@@ -54,6 +56,9 @@ struct PipeSimulationState {
   double last_bulk_velocity = 0;
   // The near-wall model's state (its radial bins' mean velocities); empty without one.
   std::vector<double> wall_model_velocity;
+  // Spheres only when the run has them (has_particles()). The coupling's cover map is a
+  // function of their positions and is rebuilt from them.
+  SphereRunState particles;
 };
 
 // Over several ranks each holds one slab of x-planes (engine/core/axis_slabs.hpp)
@@ -94,9 +99,13 @@ class PipeSimulation {
   int dem_substeps() const { return dem_substeps_; }
   // Which spheres saltated: lowest point more than h_s above the pipe's lowest point.
   const diag::SaltationTracker& saltation() const { return saltation_; }
+  // The spheres' velocity statistics, sampled by sample_particles() each output interval.
+  void sample_particles();
+  const diag::ParticleStatistics& particle_statistics() const { return statistics_; }
 
-  // Collective (the ghost planes are refilled); throws std::invalid_argument
-  // for populations that do not fill this rank's slab.
+  // Collective (the ghost planes are refilled); throws std::invalid_argument,
+  // changing nothing, for populations that do not fill this rank's slab or
+  // another number of spheres than this run's.
   void restore_state(PipeSimulationState state);
 
   // This rank's macroscopic fields in lattice units, computed once per step on demand.
@@ -105,7 +114,10 @@ class PipeSimulation {
   const lbm::PipeMacroscopic& whole_macroscopic();
   // Bulk velocity is the mean u_x over the fluid cells (the area mean of the
   // cross-section); the drive's wall shear is rho a D / 4 by the force balance
-  // on the pipe's fluid. The same on every rank; collective.
+  // on the pipe's fluid; with spheres, the fluid at the largest sphere's top
+  // as in 2D: the mean u_x along the pipe at height d above its lowest point on
+  // the vertical mid-plane, over the cells no sphere covers. The same on every
+  // rank; collective.
   FlowSample sample();
 
  private:
@@ -114,6 +126,7 @@ class PipeSimulation {
   void map_spheres();
   void advance_spheres();
   void check_spheres() const;
+  double fluid_velocity_at_bead_top(const lbm::PipeMacroscopic& m);
 
   SimulationConfig config_;
   UnitConverter units_;
@@ -133,6 +146,7 @@ class PipeSimulation {
   std::vector<imb::SphereLoad> loads_;
   int dem_substeps_ = 0;
   diag::SaltationTracker saltation_;
+  diag::ParticleStatistics statistics_;
 };
 
 }  // namespace pf::sim
