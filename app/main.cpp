@@ -128,7 +128,8 @@ int run_cli(int argc, char** argv) {
   CLI::App* study_cmd = cli.add_subcommand("study", "Reproduce one of the study's tables or figures");
   study_cmd->add_option("name", study_name,
                         "validation, flow-sweep, diameter-sweep, saltation-table, "
-                        "critical-velocity, velocity-curves, stable-velocity, all (those seven) or dense-bed")
+                        "critical-velocity, velocity-curves, stable-velocity, all (those seven), dense-bed "
+                        "or validation-3d")
       ->required();
   study_cmd->add_option("--out", study.out_dir, "Output folder (default studies)");
   study_cmd->add_option("--scene", study.base_scene, "Base scene")->capture_default_str();

@@ -16,6 +16,7 @@
 #include "app/scene_error.hpp"
 #include "app/study_panels.hpp"
 #include "app/study_report.hpp"
+#include "app/validation_3d_study.hpp"
 #include "engine/diag/linear_fit.hpp"
 #include "render/line_chart.hpp"
 
@@ -297,6 +298,7 @@ int study_command(const std::string& name, const StudySettings& settings) {
       {"velocity-curves", [&] { return velocity_curves(cases); }},
       {"stable-velocity", [&] { return stable_velocity(cases); }},
       {"dense-bed", [&] { return dense_bed_study(cases); }},
+      {"validation-3d", [&] { return validation_3d_study(cases); }},
   };
   try {
     if (name == "all") {
@@ -312,7 +314,7 @@ int study_command(const std::string& name, const StudySettings& settings) {
       fmt::print(stderr,
                  "error: unknown study '{}'; expected one of validation, flow-sweep, "
                  "diameter-sweep, saltation-table, critical-velocity, velocity-curves, "
-                 "stable-velocity, all, dense-bed\n",
+                 "stable-velocity, all, dense-bed, validation-3d\n",
                  name);
       return kExitBadInput;
     }
