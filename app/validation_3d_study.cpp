@@ -25,10 +25,14 @@ constexpr const char* kStudy3dScene = "scenes/pipe3d-validation.yaml";
 const std::vector<std::string> kQuick3d = {"lattice.dx_m=0.005", "lattice.dt_s=2.5e-4",
                                            "run.duration_s=0.05", "output.interval_s=0.005"};
 
-CaseKey case_3d(const StudyCases& cases, const char* scene, const char* name) {
+// Full: as long as each set-up's 2D case (the lab scene 2 s, the study's 1 s); the 3D scenes'
+// own default is a short check.
+CaseKey case_3d(const StudyCases& cases, const char* scene, const char* name, double duration_s) {
   CaseKey k{0.020, 1.0, scene};
   k.name = name;
-  if (cases.settings().quick) k.scene_overrides = kQuick3d;
+  k.scene_overrides = cases.settings().quick
+                          ? kQuick3d
+                          : std::vector<std::string>{fmt::format("run.duration_s={:g}", duration_s)};
   return k;
 }
 
@@ -50,8 +54,8 @@ render::ChartSeries velocity_curve(const CaseResult& r, const std::string& label
 int validation_3d_study(StudyCases& cases) {
   const CaseKey lab_2d{0.020, 1.0, kLab2dScene};
   const CaseKey study_2d{0.020, 1.0, ""};
-  const CaseKey lab_3d = case_3d(cases, kLab3dScene, "lab3d");
-  const CaseKey study_3d = case_3d(cases, kStudy3dScene, "study3d");
+  const CaseKey lab_3d = case_3d(cases, kLab3dScene, "lab3d", 2.0);
+  const CaseKey study_3d = case_3d(cases, kStudy3dScene, "study3d", 1.0);
   const int code = cases.ensure({lab_3d, study_3d, lab_2d, study_2d});
   const CaseResult lab3 = cases.result(lab_3d), study3 = cases.result(study_3d);
   const CaseResult lab2 = cases.result(lab_2d), study2 = cases.result(study_2d);
@@ -61,8 +65,9 @@ int validation_3d_study(StudyCases& cases) {
                 cases.settings().quick
                     ? "> **Quick run**: 3D at dx = 5 mm, dt = 2.5e-4 s, 0.05 s; 2D at the study's "
                       "quick settings — for checking the pipeline, not for the numbers."
-                    : "3D: dx = 2 mm (50 cells across, a sphere 10 cells wide), as each scene "
-                      "says; 2D: dx = 1 mm, dt = 1e-5 s, as `pipeflow study validation`.");
+                    : "3D: dx = 2 mm (50 cells across, a sphere 10 cells wide), dt = 0.1 ms; 2D: "
+                      "dx = 1 mm, dt = 1e-5 s, as `pipeflow study validation`. The lab scenes run "
+                      "2 s, the study's 1 s.");
   report.paragraph(
       "The two set-ups of `pipeflow study validation`, each in 2D (disks in the study's slab) and "
       "in 3D (spheres in the round pipe). **Lab** (`" + std::string(kLab3dScene) +

@@ -56,12 +56,12 @@ if(TARGET test_app)
   add_dependencies(test_app pipeflow)
 endif()
 
-# The whole study on coarse, short cases (issue 6), and the dense-bed study (issue 16): every
-# report is written.
+# The whole study on coarse, short cases (issue 6), the dense-bed study (issue 16) and the 3D
+# validation (issue 14): every report is written.
 if(TARGET pipeflow)
   set(PF_STUDY_QUICK_DIR ${PROJECT_BINARY_DIR}/study-quick)
   add_test(NAME StudyQuickAll
-    COMMAND bash -c "rm -rf '${PF_STUDY_QUICK_DIR}' && '$<TARGET_FILE:pipeflow>' study all --quick --quiet --out '${PF_STUDY_QUICK_DIR}' && '$<TARGET_FILE:pipeflow>' study dense-bed --quick --quiet --out '${PF_STUDY_QUICK_DIR}' && for s in validation flow-sweep diameter-sweep saltation-table critical-velocity velocity-curves stable-velocity dense-bed; do test -s '${PF_STUDY_QUICK_DIR}'/$s/report.md || { echo missing $s/report.md; exit 1; }; done && ! grep -l missing '${PF_STUDY_QUICK_DIR}'/*/report.md"
+    COMMAND bash -c "rm -rf '${PF_STUDY_QUICK_DIR}' && '$<TARGET_FILE:pipeflow>' study all --quick --quiet --out '${PF_STUDY_QUICK_DIR}' && '$<TARGET_FILE:pipeflow>' study dense-bed --quick --quiet --out '${PF_STUDY_QUICK_DIR}' && '$<TARGET_FILE:pipeflow>' study validation-3d --quick --quiet --out '${PF_STUDY_QUICK_DIR}' && for s in validation flow-sweep diameter-sweep saltation-table critical-velocity velocity-curves stable-velocity dense-bed validation-3d; do test -s '${PF_STUDY_QUICK_DIR}'/$s/report.md || { echo missing $s/report.md; exit 1; }; done && ! grep -l missing '${PF_STUDY_QUICK_DIR}'/*/report.md"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(StudyQuickAll PROPERTIES LABELS slow TIMEOUT 1200 COST 1000)
 endif()
