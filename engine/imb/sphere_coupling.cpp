@@ -45,8 +45,11 @@ void SphereCoupling::trace(const SolidSphere& sphere, int index, std::vector<Cov
   covers.clear();
   const double r = sphere.radius;
   if (!(r > 0)) throw std::invalid_argument("SphereCoupling: a sphere's radius must be positive");
-  // The axis is periodic: the centre is taken into [0, nx).
-  const double cx = sphere.centre[0] - global_nx_ * std::floor(sphere.centre[0] / global_nx_);
+  // A periodic axis takes the centre into [0, nx); closed ends keep it, and
+  // the cells beyond them (a sphere pressed into an end wall) are left out.
+  const bool closed = fluid_.lattice().closed_ends;
+  const double cx =
+      closed ? sphere.centre[0] : sphere.centre[0] - global_nx_ * std::floor(sphere.centre[0] / global_nx_);
   const double cy = sphere.centre[1], cz = sphere.centre[2];
   const Span sx = cells_spanned(cx, r), sy = cells_spanned(cy, r), sz = cells_spanned(cz, r);
   if (sx.last - sx.first + 1 > global_nx_ ||
@@ -61,6 +64,7 @@ void SphereCoupling::trace(const SolidSphere& sphere, int index, std::vector<Cov
       const int jj = periodic_cross_section_ ? wrap(j, n_) : j;
       if (jj < 0 || jj >= n_ || !fluid_.is_fluid(jj, kk)) continue;
       for (int x = sx.first; x <= sx.last; ++x) {
+        if (closed && (x < 0 || x >= global_nx_)) continue;
         const int local = wrap(x, global_nx_) - slab.first;
         if (local < 0 || local >= slab.planes) continue;
         const double fraction = sphere_cell_fraction(x - cx, j - cy, k - cz, r);

@@ -21,7 +21,8 @@ namespace pf::imb {
 using Vec3 = std::array<double, 3>;
 
 // A rigid sphere as the coupling sees it (lattice units: cells, cells/step,
-// rad/step). Periodic along x: a centre anywhere on the axis is wrapped.
+// rad/step). Periodic along x: a centre anywhere on the axis is wrapped
+// (with the lattice's closed_ends, nothing is wrapped).
 struct SolidSphere {
   Vec3 centre{};
   Vec3 velocity{};

@@ -26,6 +26,7 @@ constexpr std::size_t crossing_directions() {
 
 PipeCrossSection cross_section_for(const PipeLatticeParameters& p) {
   if (p.boundary == CrossSectionBoundary::kRoundPipe) return round_pipe_cross_section(p.diameter);
+  if (p.boundary == CrossSectionBoundary::kSquareDuct) return square_duct_cross_section(p.box_cells);
   PipeCrossSection box;
   box.n = p.box_cells;
   box.radius = 0;
@@ -167,7 +168,7 @@ PipeFluidSolver::PipeFluidSolver(const PipeLatticeParameters& lattice,
   if (lattice.nx < 1) throw std::invalid_argument("PipeFluidSolver: nx must be >= 1");
   if (lattice.boundary == CrossSectionBoundary::kRoundPipe && !(lattice.diameter >= 2))
     throw std::invalid_argument("PipeFluidSolver: the pipe needs a diameter of at least 2 cells");
-  if (lattice.boundary == CrossSectionBoundary::kPeriodic && lattice.box_cells < 1)
+  if (lattice.boundary != CrossSectionBoundary::kRoundPipe && lattice.box_cells < 1)
     throw std::invalid_argument("PipeFluidSolver: the box needs at least one cell across");
   const int n = section_.n;
   fluid_.assign(std::size_t(n) * n, 0);
@@ -175,7 +176,7 @@ PipeFluidSolver::PipeFluidSolver(const PipeLatticeParameters& lattice,
     for (int j = 0; j < n; ++j)
       fluid_[std::size_t(k) * n + j] =
           lattice.boundary == CrossSectionBoundary::kPeriodic || section_.is_fluid(j, k);
-  if (lattice.boundary == CrossSectionBoundary::kRoundPipe) links_ = lbm::wall_links(section_);
+  if (lattice.boundary != CrossSectionBoundary::kPeriodic) links_ = lbm::wall_links(section_);
   slab_ = axis_slab(lattice.nx, comm.rank(), comm.ranks());
   current_ = PipeLattice(slab_.planes, n);
   next_ = PipeLattice(slab_.planes, n);
@@ -563,6 +564,34 @@ void PipeFluidSolver::exchange_halo() {
         ghost_below_[i * plane + r.row] = halo_from_below_[up++];
       else
         ghost_above_[i * plane + r.row] = halo_from_above_[down++];
+    }
+  }
+  if (lattice_.closed_ends) reflect_at_end_walls();
+}
+
+void PipeFluidSolver::reflect_at_end_walls() {
+  // A plain pull of direction i into cell (x_end, j, k) reads the ghost of row
+  // (j - c_y, k - c_z); for a wall half-way beyond the end plane it must return
+  // the cell's own outgoing f_opp(i), so that ghost holds it. Pulls from rows
+  // outside the cross-section were already replaced by its wall links.
+  const int nx = current_.nx(), n = section_.n;
+  const std::size_t plane = std::size_t(n) * n;
+  const bool bottom = slab_.first == 0;
+  const bool top = slab_.first + slab_.planes == slab_.global_planes;
+  for (int i = 0; i < kQ3; ++i) {
+    const int cx = L::kC[i][0];
+    if (cx == 0 || (cx > 0 && !bottom) || (cx < 0 && !top)) continue;
+    const int column = cx > 0 ? 0 : nx - 1;
+    std::vector<double>& ghost = cx > 0 ? ghost_below_ : ghost_above_;
+    const double* outgoing = current_.direction(L::opposite(i));
+    for (const RowPlan& r : fluid_rows_) {
+      int j = r.row % n + L::kC[i][1], k = r.row / n + L::kC[i][2];
+      if (lattice_.boundary == CrossSectionBoundary::kPeriodic) {
+        j = wrap_index(j, n);
+        k = wrap_index(k, n);
+      }
+      if (j < 0 || k < 0 || j >= n || k >= n || !is_fluid(j, k)) continue;
+      ghost[i * plane + r.row] = outgoing[std::size_t(k * n + j) * nx + column];
     }
   }
 }

@@ -23,9 +23,10 @@
 
 namespace pf::lbm {
 
-// What bounds the cross-section: the round pipe wall or nothing (periodic in
-// y and z, for the Taylor-Green box).
-enum class CrossSectionBoundary { kRoundPipe, kPeriodic };
+// What bounds the cross-section: the round pipe wall, nothing (periodic in
+// y and z, for the Taylor-Green box) or a square duct's flat walls (the
+// settling box, round_pipe_wall.hpp).
+enum class CrossSectionBoundary { kRoundPipe, kPeriodic, kSquareDuct };
 
 // How a link that crosses the round wall returns its population:
 // kInterpolated is Bouzidi et al.'s linear rule; kStaircase the half-way
@@ -36,7 +37,10 @@ struct PipeLatticeParameters {
   int nx = 4;  // cells along the whole axis (over all ranks)
   CrossSectionBoundary boundary = CrossSectionBoundary::kRoundPipe;
   double diameter = 16;  // kRoundPipe: the circle's diameter, lattice units
-  int box_cells = 16;    // kPeriodic: cells along y and z
+  int box_cells = 16;    // kPeriodic, kSquareDuct: fluid cells along y and z
+  // Walls at x = 0 and x = nx instead of the period (half-way bounce-back on
+  // the first and last rank's outer planes): with kSquareDuct a closed box.
+  bool closed_ends = false;
   WallRule wall = WallRule::kInterpolated;
   // Interpolated bounce-back gains or loses a little mass at every wall link;
   // with this on the difference against half-way bounce-back is taken from the
@@ -187,6 +191,8 @@ class PipeFluidSolver {
     std::array<double, D3Q19::kQ> wall_term;
   };
   void plan_rows();
+  // closed_ends: the ghost planes beyond x = 0 and x = nx as half-way bounce-back.
+  void reflect_at_end_walls();
   // Population `dir` of lattice row `row` at local column x, -1 and nx() being the ghost planes.
   double source(int dir, int row, int x) const;
   void pull_cell(const RowPlan& plan, int x, double (&f)[D3Q19::kQ]) const;

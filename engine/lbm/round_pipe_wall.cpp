@@ -1,7 +1,9 @@
-// Round pipe wall geometry (see round_pipe_wall.hpp).
+// The cross-section's wall geometry (see round_pipe_wall.hpp).
 #include "engine/lbm/round_pipe_wall.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pf::lbm {
 
@@ -12,7 +14,27 @@ double PipeCrossSection::radial_distance(int j, int k) const {
 
 bool PipeCrossSection::is_fluid(int j, int k) const {
   if (j < 0 || k < 0 || j >= n || k >= n) return false;
+  if (shape == CrossSectionShape::kSquare)
+    return std::max(std::abs(j + 0.5 - centre), std::abs(k + 0.5 - centre)) < radius;
   return radial_distance(j, k) < radius;
+}
+
+double PipeCrossSection::link_fraction(int j, int k, int cy, int cz) const {
+  const double py = j + 0.5 - centre, pz = k + 0.5 - centre;
+  if (shape == CrossSectionShape::kSquare) {
+    // The first of the flat walls the link reaches: along each axis it moves
+    // one cell (|c| = 1) towards the wall at +-radius.
+    double q = std::numeric_limits<double>::infinity();
+    if (cy != 0) q = std::min(q, radius - cy * py);
+    if (cz != 0) q = std::min(q, radius - cz * pz);
+    return q;
+  }
+  // |p + q d| = R in the cross-section, p the cell centre off the axis and d
+  // the link's (y, z) part; the root in (0, 1] since p is inside, p + d outside.
+  const double dd = cy * cy + cz * cz, pd = py * cy + pz * cz;
+  const double pp = py * py + pz * pz;
+  const double r2 = radius * radius;
+  return (-pd + std::sqrt(pd * pd - dd * (pp - r2))) / dd;
 }
 
 PipeCrossSection round_pipe_cross_section(double diameter) {
@@ -20,6 +42,15 @@ PipeCrossSection round_pipe_cross_section(double diameter) {
   s.n = static_cast<int>(std::ceil(diameter)) + 2;
   s.radius = 0.5 * diameter;
   s.centre = 0.5 * s.n;
+  return s;
+}
+
+PipeCrossSection square_duct_cross_section(int cells) {
+  PipeCrossSection s;
+  s.n = cells + 2;
+  s.radius = 0.5 * cells;
+  s.centre = 0.5 * s.n;
+  s.shape = CrossSectionShape::kSquare;
   return s;
 }
 
@@ -32,14 +63,7 @@ std::vector<WallLink> wall_links(const PipeCrossSection& section) {
         const int cy = D3Q19::kC[i][1], cz = D3Q19::kC[i][2];
         if (cy == 0 && cz == 0) continue;  // along the axis: never reaches the wall
         if (section.is_fluid(j + cy, k + cz)) continue;
-        // |p + q d| = R in the cross-section, p the cell centre off the axis and d
-        // the link's (y, z) part; the root in (0, 1] since p is inside, p + d outside.
-        const double py = j + 0.5 - section.centre, pz = k + 0.5 - section.centre;
-        const double dd = cy * cy + cz * cz, pd = py * cy + pz * cz;
-        const double pp = py * py + pz * pz;
-        const double r2 = section.radius * section.radius;
-        const double q = (-pd + std::sqrt(pd * pd - dd * (pp - r2))) / dd;
-        links.push_back({j, k, i, q});
+        links.push_back({j, k, i, section.link_fraction(j, k, cy, cz)});
       }
     }
   }

@@ -12,6 +12,7 @@
 #include "engine/lbm/pipe_profile.hpp"
 #include "engine/sim/lattice_parameters.hpp"
 #include "engine/sim/pipe_spheres.hpp"
+#include "engine/sim/sphere_lattice_exchange.hpp"
 
 namespace pf::sim {
 
@@ -119,33 +120,13 @@ PipeSimulation::PipeSimulation(const SimulationConfig& config, SlabCommunicator&
 
 void PipeSimulation::map_spheres() {
   ScopedPhase timed(timers_, Phase::kMapParticles);
-  const auto spheres = spheres_->spheres();
-  solids_.resize(spheres.size());
-  const auto to_lattice = [&](const Eigen::Vector3d& v, double scale) {
-    return imb::Vec3{v.x() * scale, v.y() * scale, v.z() * scale};
-  };
-  const double per_cell = 1.0 / units_.dx_m();
-  const double per_lattice_velocity = units_.velocity_to_lattice(1.0);
-  for (std::size_t k = 0; k < spheres.size(); ++k) {
-    const dem::Sphere& s = spheres[k];
-    // A sphere is its own hydrodynamic body: no 2D disk-to-sphere radius ratio here.
-    solids_[k] = {to_lattice(s.position_m, per_cell), to_lattice(s.velocity_m_s, per_lattice_velocity),
-                  to_lattice(s.omega_rad_s, units_.dt_s()),  // rad per step
-                  units_.length_to_lattice(s.radius_m)};
-  }
+  solid_spheres(spheres_->spheres(), units_, solids_);
   coupling_->map(solids_);
 }
 
 void PipeSimulation::advance_spheres() {
   ScopedPhase timed(timers_, Phase::kDem);
-  for (std::size_t k = 0; k < loads_.size(); ++k) {
-    const imb::SphereLoad& l = loads_[k];
-    const Eigen::Vector3d force(units_.force_to_si(l.force[0]), units_.force_to_si(l.force[1]),
-                                units_.force_to_si(l.force[2]));
-    const Eigen::Vector3d torque(units_.torque_to_si(l.torque[0]), units_.torque_to_si(l.torque[1]),
-                                 units_.torque_to_si(l.torque[2]));
-    spheres_->set_hydrodynamic_load(k, force, torque);
-  }
+  hand_loads_to_dem(loads_, units_, *spheres_);
   if (!config_.particles.fixed) dem_substeps_ = spheres_->advance(units_.dt_s());
 }
 
