@@ -10,17 +10,19 @@
 // (Re = rho_f u_inf d / mu_f). The paper itself is not in the search corpora;
 // these values are as two independent re-simulations of it give them (the
 // Palabos/LIGGGHTS example "sedimentingSphere" and the APES/Musubi case
-// "SEDI_SPHERE", both public repositories), and a benchmark compilation that
-// quotes Table I; they agree with the issue's numbers. The u_inf are compared
-// with the largest settling velocity, which the sphere reaches in the box
-// before the bottom slows it. One source of that compilation calls u_inf an
-// unbounded-medium reference; Re = rho u d / mu reproduces the table's Re
-// from them either way (docs/validation.md discusses it).
+// "SEDI_SPHERE", public repositories) and as a benchmark compilation quotes
+// Table I; they agree with the issue's numbers. What u_inf is: Abraham's
+// (1970) drag law for an UNBOUNDED sphere, C_D = 24 / 9.06^2 (9.06 / sqrt(Re)
+// + 1)^2, gives 0.0383, 0.0599, 0.0906, 0.1284 m/s for the four fluids, the
+// table's u_inf to within 1% (the compilation, too, calls u_inf an
+// unbounded-medium reference). The issue compares them with the largest
+// settling velocity in the box, which this test does; docs/validation.md
+// says what that comparison can and cannot show.
 //
 // Release: at rest, centred across the box, its lowest point 120 mm above the
-// bottom (centre at 127.5 mm), as both re-simulations place it (Lethe's
-// example "sedimentation-1-particle" too); the paper's trajectory starts at
-// h/d = 8 for the 120 mm.
+// bottom (centre at 127.5 mm), as both re-simulations and Lethe's example
+// "sedimentation-1-particle" place it (the issue reads the 120 mm as the
+// centre's height; the other reading moves the start by d/2).
 //
 // Numerical parameters, chosen from the lattice's own limits and never from
 // the ten Cate velocities: dx = 100 mm / width_cells (the box an integer
@@ -28,7 +30,7 @@
 // velocity of 0.04 at the unbounded-fluid terminal velocity that the
 // Schiller-Naumann drag law predicts (Clift, Grace & Weber 1978), which is
 // above the confined one, so that u_lu stays below 0.05; where that gives tau
-// above 1 (the two most viscous oils), tau = 1 and dt follows from it.
+// above 1 (E1, the most viscous oil), tau = 1 and dt follows from it.
 #pragma once
 
 #include <algorithm>
@@ -83,11 +85,15 @@ struct SettlingRun {
   double u_max_lattice = 0;
   double lateral_drift_d = 0;   // largest distance of the centre from the box's axis
   double relative_mass_drift = 0;
+  // The mean acceleration over the first 10 steps, over the start-up value of
+  // an ideal fluid, (rho_s - rho_f) g / (rho_s + rho_f / 2) (added mass 1/2): a
+  // diagnostic of the fluid the IMB carries inside the sphere (docs/validation.md).
+  double start_acceleration_ratio = 0;
   double seconds = 0;           // wall time
   std::vector<double> time_s, gap_d, speed_m_s;  // the trajectory, every step
 };
 
-// Runs until the sphere has clearly passed its fastest (speed 2% below the
+// Runs until the sphere has clearly passed its fastest (speed 1% below the
 // largest) or is within 0.1 d of the bottom.
 inline SettlingRun settle_ten_cate(const TenCateCase& c, int width_cells, double mach_target = 0.04) {
   const auto start = std::chrono::steady_clock::now();
@@ -125,21 +131,26 @@ inline SettlingRun settle_ten_cate(const TenCateCase& c, int width_cells, double
     run.speed_m_s.push_back(speed);
     const double off_axis = std::hypot(p.position_m.y() - walls.centre_yz_m(), p.position_m.z() - walls.centre_yz_m());
     run.lateral_drift_d = std::max(run.lateral_drift_d, off_axis / kSphereDiameter_m);
+    if (s == 9) {
+      const double rho_s = kSphereDensity_kg_m3, rho_f = c.fluid_density_kg_m3;
+      const double ideal = (rho_s - rho_f) * kGravity_m_s2 / (rho_s + 0.5 * rho_f);
+      run.start_acceleration_ratio = speed / box.time_s() / ideal;
+    }
     if (speed > run.u_max_m_s) {
       run.u_max_m_s = speed;
       run.time_of_max_s = box.time_s();
       run.gap_at_max_d = gap;
     }
-    if (speed < 0.98 * run.u_max_m_s || gap < 0.1) break;
+    if (speed < 0.99 * run.u_max_m_s || gap < 0.1) break;
   }
   run.relative_mass_drift = std::abs(box.last_totals().mass / mass0 - 1.0);
   run.u_max_lattice = box.units().velocity_to_lattice(run.u_max_m_s);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%s at d = %.1f cells (box %d x %d x %d, tau %.3f, dt %.3e s): u_max %.4f m/s = %.3f u_ref "
-              "(u_ref %.3f) at t = %.2f s, gap %.2f d; u_lu %.4f, drift %.1e d, mass drift %.1e, %zu steps, %.0f s\n",
+              "(u_ref %.3f) at t = %.2f s, gap %.2f d; u_lu %.4f, drift %.1e d, mass drift %.1e, start-up acceleration %.2f of the ideal fluid's, %zu steps, %.0f s\n",
               c.name, run.diameter_cells, width_cells, width_cells, config.height_cells, run.tau, run.dt_s,
               run.u_max_m_s, run.u_max_m_s / c.u_reference_m_s, c.u_reference_m_s, run.time_of_max_s,
-              run.gap_at_max_d, run.u_max_lattice, run.lateral_drift_d, run.relative_mass_drift,
+              run.gap_at_max_d, run.u_max_lattice, run.lateral_drift_d, run.relative_mass_drift, run.start_acceleration_ratio,
               run.time_s.size(), run.seconds);
   std::fflush(stdout);
   return run;
