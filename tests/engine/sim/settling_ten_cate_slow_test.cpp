@@ -3,13 +3,15 @@
 // and how the numerical parameters are chosen), at d = 9 cells (a 60 x 60 x 96
 // box), the resolution that keeps each case near or below 3 minutes on one core.
 //
-// What it holds (tolerances): the largest settling velocity within 5% of the
-// measured u_inf for E1-E3 (the issue's criterion), the lattice velocity
+// What it holds (tolerances): the largest settling velocity within 5% of
+// Table I's u_inf for E1-E3 (the issue's criterion), the lattice velocity
 // below 0.05, the sphere on the box's axis (drift below 1e-6 d: the set-up is
-// symmetric), the fluid's mass conserved to round-off (1e-12), and the
-// largest velocity independent of the time step (E2 at half the lattice
-// velocity within 1%). Measured: see docs/validation.md, "Settling sphere,
-// ten Cate et al. 2002"; d = 12 cells is in settling_ten_cate_long_test.cpp.
+// symmetric) and the fluid's mass conserved to round-off (1e-12); the grid
+// and time-step checks are in the long test (E2 changes by 0.7% from d = 9 to
+// 12, and by -1.5% at half the time step). Measured (u_max / u_ref): E1 0.974,
+// E2 0.989, E3 0.964, E4 0.932; 170-270 s per case on one loaded core
+// (docs/validation.md, "Settling sphere, ten Cate et al. 2002"); d = 12
+// cells is in settling_ten_cate_long_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,12 +34,12 @@ void expect_matches_ten_cate(const testing::TenCateCase& c, double tolerance) {
 TEST(SettlingTenCate, E1MaximumVelocityWithin5Percent) { expect_matches_ten_cate(testing::kTenCate[0], 0.05); }
 TEST(SettlingTenCate, E2MaximumVelocityWithin5Percent) { expect_matches_ten_cate(testing::kTenCate[1], 0.05); }
 TEST(SettlingTenCate, E3MaximumVelocityWithin5Percent) { expect_matches_ten_cate(testing::kTenCate[2], 0.05); }
-// E4 (Re 31.9) fails the 5% at this resolution: measured u_max = 0.932 u_ref
-// (0.1193 m/s, -6.8%), reached at 1.3 d above the bottom, i.e. still
-// accelerating when the bottom slows it (docs/validation.md: the IMB's fluid
-// inside the sphere adds its mass to the sphere's inertia). Kept with its 5%
-// target and run with --gtest_also_run_disabled_tests; the long test has E4
-// at d = 12 cells.
+// E4 (Re 31.9) fails the 5%: measured u_max = 0.932 u_ref (0.1193 m/s,
+// -6.8%) here and 0.936 at d = 12 cells (converged), reached 1.3 d above the
+// bottom, i.e. still accelerating when the bottom brakes it. Open causes
+// (docs/validation.md): u_inf is an unbounded-medium value, and the IMB's
+// fluid inside the sphere adds to its start-up inertia. Kept with its 5%
+// target; run it with --gtest_also_run_disabled_tests.
 TEST(SettlingTenCate, DISABLED_E4MaximumVelocityWithin5Percent) {
   expect_matches_ten_cate(testing::kTenCate[3], 0.05);
 }
