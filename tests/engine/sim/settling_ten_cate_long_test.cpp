@@ -6,7 +6,8 @@
 // convergence), and by less than 1% at half the lattice velocity (time
 // step; measured -1.5%, so that check is DISABLED_ with its number).
 // Tolerance against the experiment as in the slow test: 5%.
-// Measured (docs/validation.md): E2 0.982 u_ref at d = 12 (0.989 at d = 9);
+// Measured (docs/validation.md): E2 0.982 u_ref at d = 12 (0.989 at d = 9),
+// E3 0.962 (0.964);
 // E4 0.936 (0.932 at d = 9), converged and 6.4% slow, so its comparison is
 // DISABLED_ with that number while its grid convergence is asserted.
 #include <gtest/gtest.h>
