@@ -8,7 +8,8 @@
 // below 0.05, the sphere on the box's axis (drift below 1e-6 d: the set-up is
 // symmetric) and the fluid's mass conserved to round-off (1e-12); the grid
 // and time-step checks are in the long test (E2 changes by 0.7% from d = 9 to
-// 12, and by -1.5% at half the time step). Measured (u_max / u_ref): E1 0.974,
+// 12, and by -1.5% at half the time step; E1 by -2.6%, to 0.949 at d = 12,
+// so E1's pass here is not converged). Measured (u_max / u_ref): E1 0.974,
 // E2 0.989, E3 0.964, E4 0.932; 170-270 s per case on one loaded core
 // (docs/validation.md, "Settling sphere, ten Cate et al. 2002"); d = 12
 // cells is in settling_ten_cate_long_test.cpp.
