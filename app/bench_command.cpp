@@ -204,7 +204,9 @@ nlohmann::json bench_pipe3d(const BenchRequest& request, const std::vector<int>&
                         {"precision", "float64"},
                         {"kernel", v.name},
                         {"mlups", fluid.mlups},
+                        {"cpu_mlups", fluid.cpu_mlups},
                         {"limit_mlups", limit.mlups},
+                        {"limit_cpu_mlups", limit.cpu_mlups},
                         {"limit_bandwidth_GB_s", limit.mlups * perf::kPipeBytesPerCellUpdate * 1e-3},
                         {"fraction_of_limit", fluid.mlups / limit.mlups},
                         {"steps", fluid.steps}});

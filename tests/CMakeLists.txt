@@ -40,6 +40,9 @@ function(pf_test_suite name dir)
   endif()
 endfunction()
 
+# Compiled like the 3D kernel, without floating-point contraction (engine/CMakeLists.txt):
+# it compares the kernel with the operator evaluated here, bit for bit.
+set_source_files_properties(engine/lbm/pipe_les_pass_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 pf_test_suite(test_engine_core engine/core pf_engine)
 pf_test_suite(test_engine_lbm engine/lbm pf_engine)
 pf_test_suite(test_engine_dem engine/dem pf_engine)

@@ -135,11 +135,7 @@ void SphereCoupling::capture_streamed(const lbm::PipeFluidSolver& fluid) {
     // B depends on the cell's LES relaxation time, the one the kernel will use (on top of the
     // near-wall model's base value where one is set).
     const double tau0 = fluid.base_relaxation(cells_[k]);
-    tau_[k] = cs == 0.0 ? tau0
-                        : lbm::lattice_smagorinsky_relaxation<3>(tau0, 18.0 * cs * cs,
-                                                                 lbm::lattice_stress_neq<L>(f, m),
-                                                                 m.inv_rho)
-                              .tau;
+    tau_[k] = cs == 0.0 ? tau0 : lbm::lattice_les_relaxation<L>(f, accel, tau0, 18.0 * cs * cs).tau;
   }
   captured_ = true;
 }

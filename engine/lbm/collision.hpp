@@ -87,12 +87,16 @@ struct LesRelaxation {
   double tau;
   double omega;
 };
+// The closed form from Q = sqrt(2 Pi:Pi), shared by the 2D and 3D kernels.
+inline LesRelaxation smagorinsky_relaxation_from_norm(double tau0, double les_coefficient,
+                                                      double stress_norm, double inv_rho) {
+  const double twice_tau = tau0 + std::sqrt(tau0 * tau0 + les_coefficient * stress_norm * inv_rho);
+  return {0.5 * twice_tau, 2.0 / twice_tau};
+}
 inline LesRelaxation smagorinsky_relaxation(const RowRelaxation& row, double les_coefficient,
                                             const StressNeq& pi, double inv_rho) {
   const double two_pi_pi = 2.0 * (pi.xx * pi.xx + pi.yy * pi.yy) + 4.0 * pi.xy * pi.xy;
-  const double twice_tau = row.tau0 + std::sqrt(row.tau0 * row.tau0 +
-                                                les_coefficient * std::sqrt(two_pi_pi) * inv_rho);
-  return {0.5 * twice_tau, 2.0 / twice_tau};
+  return smagorinsky_relaxation_from_norm(row.tau0, les_coefficient, std::sqrt(two_pi_pi), inv_rho);
 }
 
 // Evaluates w_i [a + 3 c_i.(jx, jy) + 4.5 Q_i:S] for all nine directions and

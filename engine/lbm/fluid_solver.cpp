@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/lbm/les_pass.hpp"
 #include "engine/lbm/streaming.hpp"
 
 namespace pf::lbm {
@@ -124,10 +125,8 @@ void record(CapturedCells& captured, std::size_t slot, const double (&streamed)[
 
 // The LES's relaxation time of cells [x_begin, x_end) into tau[x - x_begin]
 // and omega[x - x_begin]: the same moments, stress and closed form that
-// collide_cell<kOp, true, ...> evaluates, as a loop of its own. Fused into the
-// collision, the chain rho -> Pi -> two square roots -> 1/tau* holds up
-// every population of the cell and the loop runs at the latency of that chain;
-// alone, the loop is short enough for the core to overlap many cells.
+// collide_cell<kOp, true, ...> evaluates, as a loop of its own (les_pass.hpp),
+// over runs of kLesChunk cells.
 template <class Real, bool kForce, bool kWallForce>
 void les_relaxation_pass(const RowSources<Real> rs, int x_begin, int x_end, const RowRelaxation row,
                          const KernelInputs<Real>& k, const double* wall_ax, double* tau, double* omega) {
@@ -182,10 +181,6 @@ void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_
   sums.my += my;
   sums.max_u2 = std::max(sums.max_u2, max_u2);
 }
-
-// Cells per LES pass: its (tau*, omega) buffers and the populations it
-// read stay in L1 for the collision that follows.
-constexpr int kLesChunk = 256;
 
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
 void collide_interior(const RowSources<Real> rs, int x_begin, int x_end, const RowRelaxation& row,

@@ -8,6 +8,9 @@
 // collision.hpp is D2Q9's hand-expanded copy of these formulas for the 2D
 // kernel's speed; tests/engine/lbm/lattice_collision_test.cpp checks that this
 // generic form, instantiated for D2Q9, gives its results to round-off.
+// The pieces are always inlined: in the 3D kernel's large row functions GCC
+// otherwise left some of them as calls, which stops the LES pass's loop from
+// overlapping cells (and vectorizing).
 #pragma once
 
 #include <array>
@@ -30,27 +33,33 @@ struct Moments {
   Vector<L::kD> u;
 };
 
+// The moments and Pi below into scalars and local arrays: the struct forms
+// wrap these, and lattice_les_relaxation uses them directly (the structs stop
+// GCC from vectorizing a loop over cells).
 template <class L>
-inline Moments<L> lattice_moments(const double (&f)[L::kQ], const Vector<L::kD>& accel) {
-  double rho = 0;
-  Vector<L::kD> j{};
+[[gnu::always_inline]] inline void lattice_moments_into(const double (&f)[L::kQ], const Vector<L::kD>& accel,
+                                                        double& rho, double& inv_rho, double (&u)[L::kD]) {
+  double sum = 0, j[L::kD] = {};
 #pragma GCC unroll 32
   for (int i = 0; i < L::kQ; ++i) {
-    rho += f[i];
+    sum += f[i];
 #pragma GCC unroll 32
     for (int a = 0; a < L::kD; ++a) j[a] += L::kC[i][a] * f[i];
   }
-  Moments<L> m{rho, 1.0 / rho, {}};
+  rho = sum;
+  inv_rho = 1.0 / sum;
 #pragma GCC unroll 32
-  for (int a = 0; a < L::kD; ++a) m.u[a] = j[a] * m.inv_rho + 0.5 * accel[a];
-  return m;
+  for (int a = 0; a < L::kD; ++a) u[a] = j[a] * inv_rho + 0.5 * accel[a];
 }
 
-// Pi_ab = sum_i c_ia c_ib f_i - rho (u_a u_b + c_s^2 delta_ab): the
-// equilibrium's second moment is exactly rho (u u + c_s^2 I) on these lattices.
 template <class L>
-inline Tensor<L::kD> lattice_stress_neq(const double (&f)[L::kQ], const Moments<L>& m) {
-  Tensor<L::kD> pi{};
+[[gnu::always_inline]] inline void lattice_stress_neq_into(const double (&f)[L::kQ], double rho,
+                                                           const double (&u)[L::kD],
+                                                           double (&pi)[L::kD][L::kD]) {
+#pragma GCC unroll 32
+  for (int a = 0; a < L::kD; ++a)
+#pragma GCC unroll 32
+    for (int b = 0; b < L::kD; ++b) pi[a][b] = 0.0;
 #pragma GCC unroll 32
   for (int i = 0; i < L::kQ; ++i)
 #pragma GCC unroll 32
@@ -61,10 +70,35 @@ inline Tensor<L::kD> lattice_stress_neq(const double (&f)[L::kQ], const Moments<
   for (int a = 0; a < L::kD; ++a) {
 #pragma GCC unroll 32
     for (int b = a; b < L::kD; ++b) {
-      pi[a][b] -= m.rho * (m.u[a] * m.u[b] + (a == b ? L::kCs2 : 0.0));
+      pi[a][b] -= rho * (u[a] * u[b] + (a == b ? L::kCs2 : 0.0));
       pi[b][a] = pi[a][b];
     }
   }
+}
+
+template <class L>
+[[gnu::always_inline]] inline Moments<L> lattice_moments(const double (&f)[L::kQ], const Vector<L::kD>& accel) {
+  Moments<L> m;
+  double u[L::kD];
+  lattice_moments_into<L>(f, accel, m.rho, m.inv_rho, u);
+#pragma GCC unroll 32
+  for (int a = 0; a < L::kD; ++a) m.u[a] = u[a];
+  return m;
+}
+
+// Pi_ab = sum_i c_ia c_ib f_i - rho (u_a u_b + c_s^2 delta_ab): the
+// equilibrium's second moment is exactly rho (u u + c_s^2 I) on these lattices.
+template <class L>
+[[gnu::always_inline]] inline Tensor<L::kD> lattice_stress_neq(const double (&f)[L::kQ], const Moments<L>& m) {
+  double u[L::kD], p[L::kD][L::kD];
+#pragma GCC unroll 32
+  for (int a = 0; a < L::kD; ++a) u[a] = m.u[a];
+  lattice_stress_neq_into<L>(f, m.rho, u, p);
+  Tensor<L::kD> pi;
+#pragma GCC unroll 32
+  for (int a = 0; a < L::kD; ++a)
+#pragma GCC unroll 32
+    for (int b = 0; b < L::kD; ++b) pi[a][b] = p[a][b];
   return pi;
 }
 
@@ -72,21 +106,41 @@ inline Tensor<L::kD> lattice_stress_neq(const double (&f)[L::kQ], const Moments<
 // tau* = (tau0 + sqrt(tau0^2 + 18 C_s^2 sqrt(2 Pi:Pi) / rho)) / 2, with
 // les_coefficient = 18 C_s^2; the formula holds on any lattice with c_s^2 = 1/3.
 template <int kD>
-inline LesRelaxation lattice_smagorinsky_relaxation(double tau0, double les_coefficient,
-                                                    const Tensor<kD>& pi, double inv_rho) {
+[[gnu::always_inline]] inline double lattice_stress_norm(const double (&pi)[kD][kD]) {
   double pi_pi = 0;
 #pragma GCC unroll 32
   for (int a = 0; a < kD; ++a)
 #pragma GCC unroll 32
     for (int b = 0; b < kD; ++b) pi_pi += pi[a][b] * pi[a][b];
-  const double twice_tau =
-      tau0 + std::sqrt(tau0 * tau0 + les_coefficient * std::sqrt(2.0 * pi_pi) * inv_rho);
-  return {0.5 * twice_tau, 2.0 / twice_tau};
+  return std::sqrt(2.0 * pi_pi);
+}
+template <int kD>
+[[gnu::always_inline]] inline LesRelaxation lattice_smagorinsky_relaxation(double tau0, double les_coefficient,
+                                                    const Tensor<kD>& pi, double inv_rho) {
+  double p[kD][kD];
+#pragma GCC unroll 32
+  for (int a = 0; a < kD; ++a)
+#pragma GCC unroll 32
+    for (int b = 0; b < kD; ++b) p[a][b] = pi[a][b];
+  return smagorinsky_relaxation_from_norm(tau0, les_coefficient, lattice_stress_norm<kD>(p), inv_rho);
+}
+
+// The same tau* straight from a cell's populations, in scalars and local
+// arrays, so that a loop over cells (the LES pass of les_pass.hpp) vectorizes.
+template <class L>
+[[gnu::always_inline]] inline LesRelaxation lattice_les_relaxation(const double (&f)[L::kQ],
+                                                                   const Vector<L::kD>& accel,
+                                                                   double tau0, double les_coefficient) {
+  constexpr int kD = L::kD;
+  double rho, inv_rho, u[kD], pi[kD][kD];
+  lattice_moments_into<L>(f, accel, rho, inv_rho, u);
+  lattice_stress_neq_into<L>(f, rho, u, pi);
+  return smagorinsky_relaxation_from_norm(tau0, les_coefficient, lattice_stress_norm<kD>(pi), inv_rho);
 }
 
 // f_i = keep f_i + w_i [a + 3 c_i.J + 4.5 (c_i c_i - I/3):S] for every direction.
 template <class L>
-inline void lattice_hermite_populations(double (&f)[L::kQ], double keep, double a,
+[[gnu::always_inline]] inline void lattice_hermite_populations(double (&f)[L::kQ], double keep, double a,
                                         const Vector<L::kD>& j, const Tensor<L::kD>& s) {
   double trace = 0;
 #pragma GCC unroll 32
@@ -117,7 +171,7 @@ struct LatticeCollided {
 //   BGK:         f_i = (1 - omega) f_i + omega f_eq_i + (1 - omega/2) S_i
 // accel is the body-force acceleration, les_coefficient = 18 C_s^2.
 template <class L, CollisionOperator kOp, bool kLes, bool kForce>
-inline LatticeCollided<L> lattice_collide(double (&f)[L::kQ], const RowRelaxation& relaxation,
+[[gnu::always_inline]] inline LatticeCollided<L> lattice_collide(double (&f)[L::kQ], const RowRelaxation& relaxation,
                                           double les_coefficient, const Vector<L::kD>& accel) {
   constexpr int kD = L::kD;
   Vector<kD> g{};
@@ -128,8 +182,7 @@ inline LatticeCollided<L> lattice_collide(double (&f)[L::kQ], const RowRelaxatio
   Tensor<kD> pi{};
   if constexpr (kLes || kOp == CollisionOperator::kRegularized) pi = lattice_stress_neq<L>(f, m);
   if constexpr (kLes) {
-    const LesRelaxation les = lattice_smagorinsky_relaxation<kD>(relaxation.tau0, les_coefficient,
-                                                                 pi, m.inv_rho);
+    const LesRelaxation les = lattice_les_relaxation<L>(f, g, relaxation.tau0, les_coefficient);
     tau = les.tau;
     omega = les.omega;
   }

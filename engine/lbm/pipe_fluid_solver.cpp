@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/lbm/lattice_collision.hpp"
+#include "engine/lbm/les_pass.hpp"
 
 namespace pf::lbm {
 
@@ -104,12 +105,13 @@ inline void stream_cell(double (&f)[kQ3], const double (&v1)[kQ3], const double 
   }
 }
 
-// Collides one streamed cell, stores it at column x and returns its moments for the sums.
+// Collides one streamed cell with the base `relaxation` (the LES on top with
+// kLes), stores it at column x and returns its moments for the sums.
 template <CollisionOperator kOp, bool kLes, bool kForce>
 inline LatticeCollided<L> collide_and_store(double (&f)[kQ3], double* const (&dst)[kQ3], int x,
-                                            const KernelInputs& k) {
+                                            const RowRelaxation relaxation, const KernelInputs& k) {
   const LatticeCollided<L> c =
-      lattice_collide<L, kOp, kLes, kForce>(f, k.relaxation, k.les_coefficient, k.accel);
+      lattice_collide<L, kOp, kLes, kForce>(f, relaxation, k.les_coefficient, k.accel);
 #pragma GCC unroll 32
   for (int i = 0; i < kQ3; ++i) dst[i][x] = f[i];
   return c;
@@ -149,7 +151,55 @@ inline LatticeCollided<L> wall_function_cell(const double (&v1)[kQ3], const doub
     const double a = u_tau * u_tau * k.wall_share / speed;
     for (int d = 0; d < 3; ++d) cell.accel[d] -= a * u[d];
   }
-  return collide_and_store<kOp, kLes, true>(f, p.dst, x, cell);
+  return collide_and_store<kOp, kLes, true>(f, p.dst, x, cell.relaxation, cell);
+}
+
+// The LES's (tau*, 1/tau*) of columns [begin, end) into tau[x - begin] and
+// omega[x - begin]: the function lattice_collide<L, kOp, true, kForce>
+// computes them with, in a loop of its own (les_pass.hpp). stream(x, f) gives column x's streamed populations.
+template <bool kForce, class Stream>
+[[gnu::noinline]] void les_relaxation_run(int begin, int end, const KernelInputs& k, Stream&& stream,
+                               double* tau, double* omega) {
+  Vector<3> g{};
+  if constexpr (kForce) g = k.accel;
+#pragma omp simd
+  for (int x = begin; x < end; ++x) {
+    double f[kQ3];
+    stream(x, f);
+    const LesRelaxation les = lattice_les_relaxation<L>(f, g, k.relaxation.tau0, k.les_coefficient);
+    tau[x - begin] = les.tau;
+    omega[x - begin] = les.omega;
+  }
+}
+
+// Streams, collides and stores columns [begin, end), handing each column's
+// moments to record(x, c). With kLes the relaxation times come from a pass of
+// their own over runs of the columns; the collision that follows is the same
+// arithmetic as the fused one, so the populations are the same bits.
+template <CollisionOperator kOp, bool kLes, bool kForce, class Stream, class Record>
+inline void collide_columns(int begin, int end, const KernelInputs& k, Stream&& stream,
+                            double* const (&dst)[kQ3], Record&& record) {
+  if constexpr (!kLes) {
+    for (int x = begin; x < end; ++x) {
+      double f[kQ3];
+      stream(x, f);
+      record(x, collide_and_store<kOp, false, kForce>(f, dst, x, k.relaxation, k));
+    }
+  } else {
+    in_les_runs(
+        begin, end,
+        [&](int b, int e, double* tau, double* omega) {
+          les_relaxation_run<kForce>(b, e, k, stream, tau, omega);
+        },
+        [&](int b, int e, const double* tau, const double* omega) {
+          for (int x = b; x < e; ++x) {
+            double f[kQ3];
+            stream(x, f);
+            record(x, collide_and_store<kOp, false, kForce>(f, dst, x,
+                                                            RowRelaxation{tau[x - b], omega[x - b]}, k));
+          }
+        });
+  }
 }
 
 inline double speed2(const LatticeCollided<L>& c) {
@@ -334,15 +384,17 @@ double stream_collide_row(const KernelInputs k, const RowPointers& p, int nx,
     }
     return seam_max_u2;
   }
-  for (int x : {0, nx - 1}) {
-    double v1[kQ3], v2[kQ3], f[kQ3];
+  const auto seam_stream = [&p, &k, nx](int x, double (&f)[kQ3]) {
+    double v1[kQ3], v2[kQ3];
 #pragma GCC unroll 32
     for (int i = 0; i < kQ3; ++i) {
       v1[i] = seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx);
       v2[i] = seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx);
     }
     stream_cell<kWallRow>(f, v1, v2, p, k.conserve_mass);
-    add(x, collide_and_store<kOp, kLes, kForce>(f, p.dst, x, k));
+  };
+  for (int x : {0, nx - 1}) {
+    collide_columns<kOp, kLes, kForce>(x, x + 1, k, seam_stream, p.dst, add);
     if (nx == 1) return seam_max_u2;
   }
   // Local copies: the stores through dst must not make the compiler reload them.
@@ -371,8 +423,8 @@ double stream_collide_row(const KernelInputs k, const RowPointers& p, int nx,
   double* const row_my = row_mx + nx;
   double* const row_mz = row_my + nx;
   double max_u2 = seam_max_u2;
-  for (int x = 1; x < nx - 1; ++x) {
-    double f[kQ3];
+  const bool conserve_mass = k.conserve_mass;
+  const auto interior_stream = [&](int x, double (&f)[kQ3]) {
     if constexpr (kWallRow) {
       double gain = 0;
 #pragma GCC unroll 32
@@ -381,18 +433,20 @@ double stream_collide_row(const KernelInputs k, const RowPointers& p, int nx,
         f[i] = a[i] * v1 + b[i] * v2;
         gain += (a[i] - 1.0) * v1 + b[i] * v2;
       }
-      if (k.conserve_mass) f[0] -= gain;
+      if (conserve_mass) f[0] -= gain;
     } else {
 #pragma GCC unroll 32
       for (int i = 0; i < kQ3; ++i) f[i] = s1[i][x];
     }
-    const LatticeCollided<L> c = collide_and_store<kOp, kLes, kForce>(f, dst, x, k);
-    row_mass[x] = c.rho;
-    row_mx[x] = c.rho * c.u[0];
-    row_my[x] = c.rho * c.u[1];
-    row_mz[x] = c.rho * c.u[2];
-    max_u2 = std::max(max_u2, speed2(c));
-  }
+  };
+  collide_columns<kOp, kLes, kForce>(1, nx - 1, k, interior_stream, dst,
+                                     [&](int x, const LatticeCollided<L>& c) {
+                                       row_mass[x] = c.rho;
+                                       row_mx[x] = c.rho * c.u[0];
+                                       row_my[x] = c.rho * c.u[1];
+                                       row_mz[x] = c.rho * c.u[2];
+                                       max_u2 = std::max(max_u2, speed2(c));
+                                     });
   for (int x = 1; x < nx - 1; ++x) {
     mass[x] += row_mass[x];
     mx[x] += row_mx[x];
