@@ -9,8 +9,7 @@
 // kernel's speed; tests/engine/lbm/lattice_collision_test.cpp checks that this
 // generic form, instantiated for D2Q9, gives its results to round-off.
 // The pieces are always inlined: in the 3D kernel's large row functions GCC
-// otherwise left some of them as calls, which stops the LES pass's loop from
-// overlapping cells (and vectorizing).
+// otherwise left some of them as calls.
 #pragma once
 
 #include <array>
@@ -33,33 +32,31 @@ struct Moments {
   Vector<L::kD> u;
 };
 
-// The moments and Pi below into scalars and local arrays: the struct forms
-// wrap these, and lattice_les_relaxation uses them directly (the structs stop
-// GCC from vectorizing a loop over cells).
 template <class L>
-[[gnu::always_inline]] inline void lattice_moments_into(const double (&f)[L::kQ], const Vector<L::kD>& accel,
-                                                        double& rho, double& inv_rho, double (&u)[L::kD]) {
-  double sum = 0, j[L::kD] = {};
+[[gnu::always_inline]] inline Moments<L> lattice_moments(const double (&f)[L::kQ], const Vector<L::kD>& accel) {
+  double rho = 0;
+  Vector<L::kD> j{};
 #pragma GCC unroll 32
   for (int i = 0; i < L::kQ; ++i) {
-    sum += f[i];
+    rho += f[i];
 #pragma GCC unroll 32
     for (int a = 0; a < L::kD; ++a) j[a] += L::kC[i][a] * f[i];
   }
-  rho = sum;
-  inv_rho = 1.0 / sum;
+  // Member by member: a brace-initialised u is a block store that stops a
+  // loop over cells from vectorizing.
+  Moments<L> m;
+  m.rho = rho;
+  m.inv_rho = 1.0 / rho;
 #pragma GCC unroll 32
-  for (int a = 0; a < L::kD; ++a) u[a] = j[a] * inv_rho + 0.5 * accel[a];
+  for (int a = 0; a < L::kD; ++a) m.u[a] = j[a] * m.inv_rho + 0.5 * accel[a];
+  return m;
 }
 
+// Pi_ab = sum_i c_ia c_ib f_i - rho (u_a u_b + c_s^2 delta_ab): the
+// equilibrium's second moment is exactly rho (u u + c_s^2 I) on these lattices.
 template <class L>
-[[gnu::always_inline]] inline void lattice_stress_neq_into(const double (&f)[L::kQ], double rho,
-                                                           const double (&u)[L::kD],
-                                                           double (&pi)[L::kD][L::kD]) {
-#pragma GCC unroll 32
-  for (int a = 0; a < L::kD; ++a)
-#pragma GCC unroll 32
-    for (int b = 0; b < L::kD; ++b) pi[a][b] = 0.0;
+[[gnu::always_inline]] inline Tensor<L::kD> lattice_stress_neq(const double (&f)[L::kQ], const Moments<L>& m) {
+  Tensor<L::kD> pi{};
 #pragma GCC unroll 32
   for (int i = 0; i < L::kQ; ++i)
 #pragma GCC unroll 32
@@ -70,43 +67,19 @@ template <class L>
   for (int a = 0; a < L::kD; ++a) {
 #pragma GCC unroll 32
     for (int b = a; b < L::kD; ++b) {
-      pi[a][b] -= rho * (u[a] * u[b] + (a == b ? L::kCs2 : 0.0));
+      pi[a][b] -= m.rho * (m.u[a] * m.u[b] + (a == b ? L::kCs2 : 0.0));
       pi[b][a] = pi[a][b];
     }
   }
-}
-
-template <class L>
-[[gnu::always_inline]] inline Moments<L> lattice_moments(const double (&f)[L::kQ], const Vector<L::kD>& accel) {
-  Moments<L> m;
-  double u[L::kD];
-  lattice_moments_into<L>(f, accel, m.rho, m.inv_rho, u);
-#pragma GCC unroll 32
-  for (int a = 0; a < L::kD; ++a) m.u[a] = u[a];
-  return m;
-}
-
-// Pi_ab = sum_i c_ia c_ib f_i - rho (u_a u_b + c_s^2 delta_ab): the
-// equilibrium's second moment is exactly rho (u u + c_s^2 I) on these lattices.
-template <class L>
-[[gnu::always_inline]] inline Tensor<L::kD> lattice_stress_neq(const double (&f)[L::kQ], const Moments<L>& m) {
-  double u[L::kD], p[L::kD][L::kD];
-#pragma GCC unroll 32
-  for (int a = 0; a < L::kD; ++a) u[a] = m.u[a];
-  lattice_stress_neq_into<L>(f, m.rho, u, p);
-  Tensor<L::kD> pi;
-#pragma GCC unroll 32
-  for (int a = 0; a < L::kD; ++a)
-#pragma GCC unroll 32
-    for (int b = 0; b < L::kD; ++b) pi[a][b] = p[a][b];
   return pi;
 }
 
 // The closed-form Smagorinsky relaxation of collision.hpp (Hou et al. 1996):
 // tau* = (tau0 + sqrt(tau0^2 + 18 C_s^2 sqrt(2 Pi:Pi) / rho)) / 2, with
 // les_coefficient = 18 C_s^2; the formula holds on any lattice with c_s^2 = 1/3.
-template <int kD>
-[[gnu::always_inline]] inline double lattice_stress_norm(const double (&pi)[kD][kD]) {
+// P is a Tensor<kD> or a plain array.
+template <int kD, class P>
+[[gnu::always_inline]] inline double lattice_stress_norm(const P& pi) {
   double pi_pi = 0;
 #pragma GCC unroll 32
   for (int a = 0; a < kD; ++a)
@@ -116,25 +89,49 @@ template <int kD>
 }
 template <int kD>
 [[gnu::always_inline]] inline LesRelaxation lattice_smagorinsky_relaxation(double tau0, double les_coefficient,
-                                                    const Tensor<kD>& pi, double inv_rho) {
-  double p[kD][kD];
-#pragma GCC unroll 32
-  for (int a = 0; a < kD; ++a)
-#pragma GCC unroll 32
-    for (int b = 0; b < kD; ++b) p[a][b] = pi[a][b];
-  return smagorinsky_relaxation_from_norm(tau0, les_coefficient, lattice_stress_norm<kD>(p), inv_rho);
+                                                                           const Tensor<kD>& pi, double inv_rho) {
+  return smagorinsky_relaxation_from_norm(tau0, les_coefficient, lattice_stress_norm<kD>(pi), inv_rho);
 }
 
-// The same tau* straight from a cell's populations, in scalars and local
-// arrays, so that a loop over cells (the LES pass of les_pass.hpp) vectorizes.
+// The same tau* straight from a cell's populations: the moments of
+// lattice_moments, Pi of lattice_stress_neq and the closed form above, the
+// same arithmetic in the same order, written again in scalars and local
+// arrays. The structs those functions pass stop GCC from vectorizing a loop
+// over cells (the LES pass of les_pass.hpp), and building them from this
+// form instead made the scalar collision slower (bench/README.md), so the
+// arithmetic is written twice; the fused operator takes tau* from here, so
+// the two cannot drift apart unnoticed (PipeLesPass.*).
 template <class L>
 [[gnu::always_inline]] inline LesRelaxation lattice_les_relaxation(const double (&f)[L::kQ],
                                                                    const Vector<L::kD>& accel,
                                                                    double tau0, double les_coefficient) {
   constexpr int kD = L::kD;
-  double rho, inv_rho, u[kD], pi[kD][kD];
-  lattice_moments_into<L>(f, accel, rho, inv_rho, u);
-  lattice_stress_neq_into<L>(f, rho, u, pi);
+  double rho = 0, j[kD] = {};
+#pragma GCC unroll 32
+  for (int i = 0; i < L::kQ; ++i) {
+    rho += f[i];
+#pragma GCC unroll 32
+    for (int a = 0; a < kD; ++a) j[a] += L::kC[i][a] * f[i];
+  }
+  const double inv_rho = 1.0 / rho;
+  double u[kD];
+#pragma GCC unroll 32
+  for (int a = 0; a < kD; ++a) u[a] = j[a] * inv_rho + 0.5 * accel[a];
+  double pi[kD][kD] = {};
+#pragma GCC unroll 32
+  for (int i = 0; i < L::kQ; ++i)
+#pragma GCC unroll 32
+    for (int a = 0; a < kD; ++a)
+#pragma GCC unroll 32
+      for (int b = a; b < kD; ++b) pi[a][b] += L::kC[i][a] * L::kC[i][b] * f[i];
+#pragma GCC unroll 32
+  for (int a = 0; a < kD; ++a) {
+#pragma GCC unroll 32
+    for (int b = a; b < kD; ++b) {
+      pi[a][b] -= rho * (u[a] * u[b] + (a == b ? L::kCs2 : 0.0));
+      pi[b][a] = pi[a][b];
+    }
+  }
   return smagorinsky_relaxation_from_norm(tau0, les_coefficient, lattice_stress_norm<kD>(pi), inv_rho);
 }
 
