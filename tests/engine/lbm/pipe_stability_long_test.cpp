@@ -6,6 +6,8 @@
 // the 2D table ran 1 s). Pass: no blow-up and max|u| <= 1.05 U_max at every
 // step, the 2D table's criterion (README "Stability at the study's parameters").
 // Without the perturbation the flow stays axisymmetric and would prove nothing.
+// FineLattice: the default operator at dx = 1 mm (100 cells across, dt = 1e-5 s,
+// tau0 = 0.5000075) and 3 m/s, on a 0.05 m section for the same 5000 steps (0.05 s).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,6 +28,10 @@ struct PipeStabilityCase {
   CollisionOperator op;
   double cs;
   double velocity_m_s;
+  // The lattice spacing; dt scales with it (the same lattice velocity, tau0 - 1/2 halves with
+  // dx), and the section keeps its 50 planes (0.05 m at dx = 1 mm: half the 2 mm section's length
+  // for the same cost per plane ratio; the instability is a local one, of the near-wall cells).
+  double dx_m = kDx;
 };
 
 // The largest max|u| / U_max over the run (1e9 for a NaN or a runaway), and the step it ended.
@@ -37,14 +43,15 @@ struct StabilityOutcome {
 StabilityOutcome run_case(const PipeStabilityCase& c) {
   PipeLatticeParameters lattice;
   lattice.nx = 50;
-  lattice.diameter = 0.1 / kDx;
+  lattice.diameter = 0.1 / c.dx_m;
+  const double dt = kDt * c.dx_m / kDx;
   CollisionParameters p;
   p.op = c.op;
-  p.tau0 = 0.5 + 3.0 * kViscosity * kDt / (kDx * kDx);
+  p.tau0 = 0.5 + 3.0 * kViscosity * dt / (c.dx_m * c.dx_m);
   p.smagorinsky_constant = c.cs;
   PipeFluidSolver solver(lattice, p);
   PowerLawProfile profile;
-  profile.centreline_velocity = c.velocity_m_s * kDt / kDx;
+  profile.centreline_velocity = c.velocity_m_s * dt / c.dx_m;
   profile.exponent = sim::InitialFlowConfig{}.exponent;
   profile.perturbation = 1e-3;
   profile.seed = 42;
@@ -68,13 +75,14 @@ std::string case_name(const ::testing::TestParamInfo<PipeStabilityCase>& info) {
   const PipeStabilityCase& c = info.param;
   return std::string(c.op == CollisionOperator::kBgk ? "Bgk" : "Regularized") + "Cs" +
          std::to_string(static_cast<int>(std::lround(c.cs * 100))) + "V" +
-         std::to_string(static_cast<int>(std::lround(c.velocity_m_s * 10)));
+         std::to_string(static_cast<int>(std::lround(c.velocity_m_s * 10))) +
+         (c.dx_m == kDx ? "" : "Dx" + std::to_string(static_cast<int>(std::lround(c.dx_m * 1e4))));
 }
 
 void report(const PipeStabilityCase& c, const StabilityOutcome& o) {
-  std::printf("3D op %s, C_s %.2f, V %.1f m/s: max|u| / U_max = %.4f over %d steps\n",
+  std::printf("3D op %s, C_s %.2f, V %.1f m/s, dx %.0f mm: max|u| / U_max = %.4f over %d steps\n",
               c.op == CollisionOperator::kBgk ? "BGK" : "regularized", c.cs, c.velocity_m_s,
-              o.worst, o.steps);
+              c.dx_m * 1e3, o.worst, o.steps);
 }
 
 class SlowPipeStability : public ::testing::TestWithParam<PipeStabilityCase> {};
@@ -92,6 +100,14 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 1.0},
                       PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 2.0},
                       PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 3.0}),
+    case_name);
+
+// The study's finer lattice, dx = 1 mm (100 cells across; tau0 = 0.5000075), at its hardest
+// velocity.
+INSTANTIATE_TEST_SUITE_P(
+    FineLattice, SlowPipeStability,
+    ::testing::Values(PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 3.0,
+                                        1e-3}),
     case_name);
 
 // The rest of the README's 3D table (operator x C_s x V), which only reports:
