@@ -7,7 +7,8 @@
 // step, the 2D table's criterion (README "Stability at the study's parameters").
 // Without the perturbation the flow stays axisymmetric and would prove nothing.
 // FineLattice: the default operator at dx = 1 mm (100 cells across, dt = 1e-5 s,
-// tau0 = 0.5000075) and 3 m/s, on a 0.05 m section for the same 5000 steps (0.05 s).
+// tau0 = 0.5000075) at the three velocities, on a 0.05 m section for the same 5000
+// steps (0.05 s).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -102,12 +103,13 @@ INSTANTIATE_TEST_SUITE_P(
                       PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 3.0}),
     case_name);
 
-// The study's finer lattice, dx = 1 mm (100 cells across; tau0 = 0.5000075), at its hardest
-// velocity.
+// The study's finer lattice, dx = 1 mm (100 cells across; tau0 = 0.5000075).
 INSTANTIATE_TEST_SUITE_P(
     FineLattice, SlowPipeStability,
-    ::testing::Values(PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 3.0,
-                                        1e-3}),
+    ::testing::Values(
+        PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 1.0, 1e-3},
+        PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 2.0, 1e-3},
+        PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 3.0, 1e-3}),
     case_name);
 
 // The rest of the README's 3D table (operator x C_s x V), which only reports:
