@@ -39,15 +39,6 @@ std::vector<CaseKey> grid(const std::vector<double>& diameters, const std::vecto
 
 std::string mm(double d) { return fmt::format("{:g}", d * 1e3); }
 
-render::ChartSeries velocity_curve(const CaseResult& r, const std::string& label) {
-  render::ChartSeries s;
-  s.name = label;
-  s.x = r.times_s;
-  s.y = r.swarm_vx_m_s;
-  s.style = render::ChartSeries::Style::kLine;
-  return s;
-}
-
 // "C" when the swarm accelerates hardest at the start (concave rise), "S"
 // when the acceleration peaks later (an inflection: sigmoidal rise).
 std::string curve_shape(const CaseResult& r) {
@@ -73,10 +64,6 @@ std::string curve_shape(const CaseResult& r) {
 constexpr double kLabBeadVelocity_m_s = 0.479;
 constexpr double kStudySimulationBeadVelocity_m_s = 0.522;
 constexpr const char* kLabScene = "scenes/validation-lab.yaml";
-
-std::string signed_percent(double measured, double reference) {
-  return fmt::format("{:+.1f}%", 100.0 * (measured / reference - 1.0));
-}
 
 int validation_study(StudyCases& cases) {
   const CaseKey study_key{0.020, 1.0, ""};

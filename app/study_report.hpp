@@ -30,6 +30,21 @@ inline render::ChartSpec chart_spec(std::string title, std::string x_label, std:
   return spec;
 }
 
+// A case's mean particle velocity against time, as a chart line.
+inline render::ChartSeries velocity_curve(const CaseResult& r, const std::string& label) {
+  render::ChartSeries s;
+  s.name = label;
+  s.x = r.times_s;
+  s.y = r.swarm_vx_m_s;
+  s.style = render::ChartSeries::Style::kLine;
+  return s;
+}
+
+// "+14.3%": measured against reference.
+inline std::string signed_percent(double measured, double reference) {
+  return fmt::format("{:+.1f}%", 100.0 * (measured / reference - 1.0));
+}
+
 inline std::string fit_note(const diag::LinearFit& f, const std::string& y, const std::string& x) {
   return fmt::format("fit: {} = {:.4f} {} {:+.4f}, R^2 = {:.3f}", y, f.slope, x, f.intercept, f.r_squared);
 }

@@ -36,19 +36,6 @@ CaseKey case_3d(const StudyCases& cases, const char* scene, const char* name, do
   return k;
 }
 
-std::string signed_percent(double measured, double reference) {
-  return fmt::format("{:+.1f}%", 100.0 * (measured / reference - 1.0));
-}
-
-render::ChartSeries velocity_curve(const CaseResult& r, const std::string& label) {
-  render::ChartSeries s;
-  s.name = label;
-  s.x = r.times_s;
-  s.y = r.swarm_vx_m_s;
-  s.style = render::ChartSeries::Style::kLine;
-  return s;
-}
-
 }  // namespace
 
 int validation_3d_study(StudyCases& cases) {
