@@ -36,6 +36,10 @@ target_compile_options(pipeflow_options INTERFACE
 # "address;undefined" (the asan preset) or "fuzzer-no-link;address;undefined" (the fuzz build,
 # which also sets PIPEFLOW_BUILD_FUZZ). See docs/hardening.md.
 set(PIPEFLOW_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address;undefined")
+# Compile options for every target outside engine/ (app, renderer, tests), after the build
+# type's: the asan preset gives them -O0, so that only the physics, where the tests spend their
+# time, pays for -O1's compile time under the sanitizers (docs/hardening.md).
+set(PIPEFLOW_OUTSIDE_ENGINE_OPTIONS "" CACHE STRING "Compile options for the targets outside engine/, e.g. -O0")
 option(PIPEFLOW_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 if(PIPEFLOW_SANITIZE)
   list(JOIN PIPEFLOW_SANITIZE "," pf_sanitizers)

@@ -1,6 +1,7 @@
 # The pipeflow command: scene loading and validation, run / resume / check / sweep / study / bench /
 # compare. Pictures go through app/drawing.hpp: drawing_vtk.cpp with the renderer, drawing_null.cpp
 # in a headless build (PIPEFLOW_WITH_RENDER=OFF), which still runs, sweeps and studies.
+add_compile_options(${PIPEFLOW_OUTSIDE_ENGINE_OPTIONS})  # the asan preset: -O0 (top-level CMakeLists.txt)
 file(GLOB PF_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM PF_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 if(PIPEFLOW_WITH_RENDER)

@@ -4,6 +4,7 @@
 # requirements carry the GLX shim object, -rdynamic and the link order (platform.md).
 # The renderer's data types (FrameData, RenderOptions, VideoOptions, ChartSpec, Image) are plain
 # headers: the app fills them in every build, with the renderer or without it.
+add_compile_options(${PIPEFLOW_OUTSIDE_ENGINE_OPTIONS})  # the asan preset: -O0 (top-level CMakeLists.txt)
 add_library(pf_render_types INTERFACE)
 target_include_directories(pf_render_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 if(NOT PIPEFLOW_WITH_RENDER)

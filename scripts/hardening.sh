@@ -45,7 +45,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 run_asan() {
-  stamp "configuring build-asan/ (preset asan: -fsanitize=address,undefined -O1 -g1)"
+  stamp "configuring build-asan/ (preset asan: -fsanitize=address,undefined, -O1 -g1 for engine/, -O0 outside it)"
   cmake --preset asan >/dev/null
   # Only the quick test executables (and what they depend on: pipeflow, the SIGINT helper);
   # the *_slow and *_long suites are not built, and ctest -L quick does not ask for them. Nor
@@ -64,9 +64,9 @@ run_asan() {
 run_headless() {
   # Only the pipeflow target: the engine, the app and the null drawing seam, no renderer.
   stamp "configuring build-headless/ (PIPEFLOW_WITH_RENDER=OFF)"
-  # -O1: this build proves that the project compiles and runs without the renderer; its speed
+  # -O0: this build proves that the project compiles and runs without the renderer; its speed
   # does not matter, and -O3 -march=native took three minutes of CI here.
-  cmake -S . -B build-headless -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
+  cmake -S . -B build-headless -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O0 -DNDEBUG" \
     -DPIPEFLOW_WERROR=ON -DPIPEFLOW_WITH_RENDER=OFF -DPIPEFLOW_BUILD_TESTS=OFF \
     -DPIPEFLOW_BUILD_BENCH=OFF >/dev/null
   stamp "building the headless pipeflow"
@@ -106,7 +106,7 @@ fuzz_one() {
 }
 
 run_fuzz() {
-  stamp "configuring build-fuzz/ (preset fuzz: clang, -fsanitize=fuzzer,address,undefined)"
+  stamp "configuring build-fuzz/ (preset fuzz: clang, -fsanitize=fuzzer,address,undefined, -O0)"
   cmake --preset fuzz >/dev/null
   cmake --build build-fuzz -j"$jobs" --target scene_loader_fuzzer override_fuzzer \
     checkpoint_fuzzer checkpoint_seed_writer

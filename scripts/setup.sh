@@ -3,7 +3,7 @@
 # prompts), builds in ./build, then either runs the default scene or the whole
 # test suite. Safe to run again: it installs and rebuilds only what is missing.
 #   bash scripts/setup.sh run    # set up, build, run the default scene
-#   bash scripts/setup.sh test   # set up, build, run the quick and slow tests (not the long label)
+#   bash scripts/setup.sh test   # set up, build, run the quick label (what CI runs; slow and long on demand)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

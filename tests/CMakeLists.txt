@@ -5,6 +5,7 @@
 # into NAME_long labelled "long": runs of many minutes that reproduce a table
 # (the 3D stability table), which `scripts/setup.sh test` and CI leave out
 # (`ctest -L long` runs them).
+add_compile_options(${PIPEFLOW_OUTSIDE_ENGINE_OPTIONS})  # the asan preset: -O0 (top-level CMakeLists.txt)
 function(pf_add_gtest name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${PF_TEST_LIBS} GTest::gtest_main)
