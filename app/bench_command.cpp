@@ -44,9 +44,6 @@ struct KernelVariant {
 };
 
 const char* streaming_name(lbm::StreamingScheme s) { return s == lbm::StreamingScheme::kAa ? "aa" : "pull"; }
-const char* precision_name(lbm::PopulationPrecision p) {
-  return p == lbm::PopulationPrecision::kFloat32 ? "float32" : "float64";
-}
 
 // The study's tau0 (docs/method.md section 2); C_s as the default scene. Each
 // operator under both streaming schemes, BGK first in each (the LES cost is
@@ -108,7 +105,7 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
   nlohmann::json result = {
       {"kernel", "coupled"},
       {"scene", scene.name},
-      {"precision", precision_name(simulation.fluid().precision())},
+      {"precision", lbm::precision_name(simulation.fluid().precision())},
       {"streaming", streaming_name(simulation.fluid().streaming())},
       {"limit_mlups", limit.mlups},
       {"nx", simulation.nx()},
@@ -176,32 +173,35 @@ nlohmann::json bench_beds(const BenchRequest& request) {
 
 // The D3Q19 pipe kernel against the copy of its 19 arrays, MLUPS over fluid cells
 // (the kernel updates only those) and over all cells (the copy's).
-nlohmann::json bench_pipe3d(const BenchRequest& request, const std::vector<int>& threads) {
+nlohmann::json bench_pipe3d(const BenchRequest& request, const std::vector<int>& threads,
+                            const std::vector<lbm::PopulationPrecision>& precisions) {
   nlohmann::json rows = nlohmann::json::array();
   std::vector<int> diameters;  // 0 (or less) skips the pipe
   for (int d : request.pipe_diameters)
     if (d > 0) diameters.push_back(d);
   if (!request.json && !diameters.empty())
-    fmt::print("{:>15} {:>7} {:>16} {:>9} {:>12} {:>10}\n", "D3Q19 pipe", "threads", "kernel",
-               "MLUPS", "limit MLUPS", "% of limit");
+    fmt::print("{:>15} {:>7} {:>16} {:>9} {:>9} {:>12} {:>10}\n", "D3Q19 pipe", "threads", "kernel",
+               "precision", "MLUPS", "limit MLUPS", "% of limit");
   for (int diameter : diameters) {
     const int n = diameter + 2;
     for (int t : threads) {
       omp_set_num_threads(t);
       const perf::Throughput limit = perf::measure_pipe_stream_limit(n, diameter, request.min_seconds);
+      for (const lbm::PopulationPrecision precision : precisions)
       for (const KernelVariant& v : kVariants) {
         if (v.streaming != lbm::StreamingScheme::kPull) continue;  // the 3D kernel is a pull kernel
         lbm::CollisionParameters p;
         p.op = v.op;
         p.tau0 = kStudyTau0;
         p.smagorinsky_constant = v.smagorinsky_constant;
-        const perf::Throughput fluid = perf::measure_pipe_fluid(n, diameter, p, request.min_seconds);
+        const perf::Throughput fluid =
+            perf::measure_pipe_fluid(n, diameter, p, request.min_seconds, precision);
         rows.push_back({{"nx", n},
                         {"ny", n},
                         {"nz", n},
                         {"diameter_cells", diameter},
                         {"threads", t},
-                        {"precision", "float64"},
+                        {"precision", lbm::precision_name(precision)},
                         {"kernel", v.name},
                         {"mlups", fluid.mlups},
                         {"cpu_mlups", fluid.cpu_mlups},
@@ -211,8 +211,9 @@ nlohmann::json bench_pipe3d(const BenchRequest& request, const std::vector<int>&
                         {"fraction_of_limit", fluid.mlups / limit.mlups},
                         {"steps", fluid.steps}});
         if (!request.json)
-          fmt::print("{:>15} {:>7} {:>16} {:>9.1f} {:>12.1f} {:>9.0f}%\n",
-                     fmt::format("{}^3 D={}", n, diameter), t, v.name, fluid.mlups, limit.mlups,
+          fmt::print("{:>15} {:>7} {:>16} {:>9} {:>9.1f} {:>12.1f} {:>9.0f}%\n",
+                     fmt::format("{}^3 D={}", n, diameter), t, v.name,
+                     lbm::precision_name(precision), fluid.mlups, limit.mlups,
                      100 * fluid.mlups / limit.mlups);
         std::fflush(stdout);
       }
@@ -220,7 +221,8 @@ nlohmann::json bench_pipe3d(const BenchRequest& request, const std::vector<int>&
   }
   if (!request.json && !diameters.empty())
     fmt::print("D3Q19 limit: a pure copy of the 19 population arrays (304 bytes per cell update, "
-               "float64, two lattices); kernel MLUPS count the fluid cells inside the circle.\n\n");
+               "float64, two lattices, also for the float32 rows); kernel MLUPS count the fluid cells "
+               "inside the circle.\n\n");
   return rows;
 }
 
@@ -281,7 +283,7 @@ int bench_command(const BenchRequest& request) {
       double plain_bgk = 0;
       for (std::size_t k = 0; k < measured.size(); ++k) {
         const KernelVariant& v = measured[k].variant;
-        const char* precision = precision_name(measured[k].precision);
+        const char* precision = lbm::precision_name(measured[k].precision);
         const perf::Throughput& fluid = best[k];
         if (v.op == lbm::CollisionOperator::kBgk && v.smagorinsky_constant == 0) plain_bgk = fluid.mlups;
         const double les_cost = plain_bgk > 0 ? plain_bgk / fluid.mlups - 1 : 0;
@@ -337,7 +339,7 @@ int bench_command(const BenchRequest& request) {
   if (!request.json && !request.dem_disks.empty() && request.dem_disks.front() > 0)
     fmt::print("DEM: settled beds of 6 mm disks (the study's row up to 5, four hexagonal layers "
                "beyond), one thread.\n\n");
-  nlohmann::json pipe_rows = bench_pipe3d(request, threads);
+  nlohmann::json pipe_rows = bench_pipe3d(request, threads, precisions);
   nlohmann::json bed_rows = nlohmann::json::array();
   try {
     bed_rows = bench_beds(request);

@@ -89,7 +89,7 @@ int run_cli(int argc, char** argv) {
       ->capture_default_str();
   bench_cmd->add_flag("--json", bench.json, "Print JSON instead of a table");
   bench_cmd->add_option("--precision", bench.precisions,
-                        "2D population storage, float64 or float32 (repeatable; default float64)")
+                        "Population storage of the 2D and 3D kernels, float64 or float32 (repeatable; default float64)")
       ->check(CLI::IsMember({"float64", "float32"}));
   bench_cmd->add_option("--repeats", bench.repeats,
                         "Interleaved rounds of the fluid measurements, each keeping its best")

@@ -94,8 +94,7 @@ void read_lattice(MapReader r, sim::LatticeConfig& lattice) {
   lattice.thickness_m = r.number("thickness_m", lattice.dx_m, positive("m"));
 }
 
-void read_fluid(MapReader r, sim::FluidConfig& fluid, sim::Geometry geometry) {
-  const bool pipe3d = geometry == sim::Geometry::kPipe3d;
+void read_fluid(MapReader r, sim::FluidConfig& fluid) {
   fluid.density_kg_m3 = r.number("density_kg_m3", fluid.density_kg_m3, positive("kg/m^3"));
   fluid.viscosity_m2_s = r.number("viscosity_m2_s", fluid.viscosity_m2_s, positive("m^2/s"));
   fluid.collision = static_cast<lbm::CollisionOperator>(
@@ -108,8 +107,6 @@ void read_fluid(MapReader r, sim::FluidConfig& fluid, sim::Geometry geometry) {
       r.choice("streaming", {"pull", "aa"}, static_cast<int>(fluid.streaming)));
   fluid.precision = static_cast<lbm::PopulationPrecision>(
       r.choice("precision", {"float64", "float32"}, static_cast<int>(fluid.precision)));
-  if (pipe3d && fluid.precision != lbm::PopulationPrecision::kFloat64)
-    r.problem("precision", "geometry pipe3d stores float64 only: expected float64");
 }
 
 void read_initial_flow(MapReader r, sim::InitialFlowConfig& flow) {
@@ -396,7 +393,7 @@ Scene read_scene(YAML::Node root, const std::string& file, const std::vector<Sce
         static_cast<sim::Geometry>(r.choice("geometry", {"channel2d", "pipe3d"}, 0));
     read_pipe(r.section("pipe"), scene.simulation.pipe);
     read_lattice(r.section("lattice"), scene.simulation.lattice);
-    read_fluid(r.section("fluid"), scene.simulation.fluid, scene.simulation.geometry);
+    read_fluid(r.section("fluid"), scene.simulation.fluid);
     read_initial_flow(r.section("initial_flow"), scene.simulation.initial_flow);
     read_drive(r.section("drive"), scene.simulation.drive);
     read_particles(r.section("particles"), scene.simulation.particles, scene.simulation.geometry);

@@ -6,36 +6,9 @@
 #include <vector>
 
 #include "engine/lbm/d2q9.hpp"
+#include "engine/lbm/population_storage.hpp"
 
 namespace pf::lbm {
-
-// How the fluid stores its populations (docs/method.md section 3, "Storage
-// precision"); the arithmetic is float64 either way. kFloat32 stores
-// f_i - w_i (FluidX3D's shift): the deviation from rest, which float32
-// resolves to ~1e-7 of itself instead of ~1e-7 of f_i.
-enum class PopulationPrecision { kFloat64, kFloat32 };
-
-// Population i as the arithmetic sees it, from its stored value, and back.
-// float storage holds f_i - w_i; double storage f_i itself (nothing added, so
-// float64 runs stay bit for bit what they were).
-template <class Real>
-inline double load_population(Real stored, int i) {
-  if constexpr (sizeof(Real) == sizeof(double)) {
-    (void)i;
-    return stored;
-  } else {
-    return static_cast<double>(stored) + kWeight[i];
-  }
-}
-template <class Real>
-inline Real store_population(double f, int i) {
-  if constexpr (sizeof(Real) == sizeof(double)) {
-    (void)i;
-    return f;
-  } else {
-    return static_cast<Real>(f - kWeight[i]);
-  }
-}
 
 // Population i of cell (x, y) lives at f[i * cells + y * nx + x]: each
 // direction is one contiguous array, so the kernel streams 9 unit-stride arrays.

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
 
 #include "engine/lbm/lattice_collision.hpp"
 #include "engine/lbm/les_pass.hpp"
@@ -39,23 +42,39 @@ PipeCrossSection cross_section_for(const PipeLatticeParameters& p) {
 // pulled from and shift_k[i] its x offset; s_k = row_k + shift_k is unit
 // stride for every interior column (1 <= x <= nx - 2); at the seams a source
 // beyond the slab is the ghost value below_k[i] (x = -1) or above_k[i] (x = nx).
+// Real is the storage type; every source of population i is population i or
+// its opposite (plan_rows), of the same weight, so the kernel widens it with
+// w_i (load_population) and rounds the collided f_i once (store_population).
+template <class Real>
 struct RowPointers {
-  const double* row1[kQ3];
-  const double* row2[kQ3];
-  const double* s1[kQ3];
-  const double* s2[kQ3];
-  const double* below1[kQ3];
-  const double* below2[kQ3];
-  const double* above1[kQ3];
-  const double* above2[kQ3];
+  const Real* row1[kQ3];
+  const Real* row2[kQ3];
+  const Real* s1[kQ3];
+  const Real* s2[kQ3];
+  const Real* below1[kQ3];
+  const Real* below2[kQ3];
+  const Real* above1[kQ3];
+  const Real* above2[kQ3];
   int shift1[kQ3], shift2[kQ3];
   double a[kQ3], b[kQ3];
-  double* dst[kQ3];
+  Real* dst[kQ3];
   // Wall-function rows: the cell's own post-collision populations and each
   // wall link's moving-wall weight (0 off the links).
-  const double* self[kQ3];
+  const Real* self[kQ3];
   double wall_term[kQ3];
 };
+
+constexpr bool opposites_weigh_the_same() {
+  for (int i = 0; i < kQ3; ++i)
+    if (L::kWeight[i] != L::kWeight[L::opposite(i)]) return false;
+  return true;
+}
+static_assert(opposites_weigh_the_same(), "a pull from the opposite direction is widened with w_i");
+
+template <class Real>
+inline double widened(Real stored, int i) {
+  return load_population<Real, L>(stored, i);
+}
 
 struct KernelInputs {
   RowRelaxation relaxation;  // the row's base
@@ -81,17 +100,17 @@ struct PlaneSums {
   double *bin_mass, *bin_mx;
 };
 
-inline double seam_source(const double* row, const double* below, const double* above, int x,
-                          int nx) {
+template <class Real>
+inline Real seam_source(const Real* row, const Real* below, const Real* above, int x, int nx) {
   return x < 0 ? *below : x >= nx ? *above : row[x];
 }
 
 // Streams one cell: f_i = a s1 + b s2; the mass correction moves the wall
 // links' gain against half-way bounce-back, sum (a - 1) s1 + b s2, out of the
 // rest population (s1 is the bounced population f_out(x) on every wall link).
-template <bool kWallRow>
+template <bool kWallRow, class Real>
 inline void stream_cell(double (&f)[kQ3], const double (&v1)[kQ3], const double (&v2)[kQ3],
-                        const RowPointers& p, bool conserve_mass) {
+                        const RowPointers<Real>& p, bool conserve_mass) {
   if constexpr (!kWallRow) {
 #pragma GCC unroll 32
     for (int i = 0; i < kQ3; ++i) f[i] = v1[i];
@@ -108,13 +127,13 @@ inline void stream_cell(double (&f)[kQ3], const double (&v1)[kQ3], const double 
 
 // Collides one streamed cell with the base `relaxation` (the LES on top with
 // kLes), stores it at column x and returns its moments for the sums.
-template <CollisionOperator kOp, bool kLes, bool kForce>
-inline LatticeCollided<L> collide_and_store(double (&f)[kQ3], double* const (&dst)[kQ3], int x,
+template <CollisionOperator kOp, bool kLes, bool kForce, class Real>
+inline LatticeCollided<L> collide_and_store(double (&f)[kQ3], Real* const (&dst)[kQ3], int x,
                                             const RowRelaxation relaxation, const KernelInputs& k) {
   const LatticeCollided<L> c =
       lattice_collide<L, kOp, kLes, kForce>(f, relaxation, k.les_coefficient, k.accel);
 #pragma GCC unroll 32
-  for (int i = 0; i < kQ3; ++i) dst[i][x] = f[i];
+  for (int i = 0; i < kQ3; ++i) dst[i][x] = store_population<Real, L>(f[i], i);
   return c;
 }
 
@@ -122,13 +141,13 @@ inline LatticeCollided<L> collide_and_store(double (&f)[kQ3], double* const (&ds
 // cell's own last wall-parallel velocity u_s (Bouzidi's moving-wall term), so
 // that they carry (almost) no shear, and the wall law's stress -u_tau^2 u_s/|u_s|
 // over the cell's share of the wall is a Guo force on it.
-template <CollisionOperator kOp, bool kLes>
+template <CollisionOperator kOp, bool kLes, class Real>
 inline LatticeCollided<L> wall_function_cell(const double (&v1)[kQ3], const double (&v2)[kQ3],
-                                             const RowPointers& p, int x, const KernelInputs& k) {
+                                             const RowPointers<Real>& p, int x, const KernelInputs& k) {
   double rho = 0, j[3] = {0, 0, 0};
 #pragma GCC unroll 32
   for (int i = 0; i < kQ3; ++i) {
-    const double g = p.self[i][x];
+    const double g = widened(p.self[i][x], i);
     rho += g;
     for (int d = 0; d < 3; ++d) j[d] += L::kC[i][d] * g;
   }
@@ -177,9 +196,9 @@ template <bool kForce, class Stream>
 // moments to record(x, c). With kLes the relaxation times come from a pass of
 // their own over runs of the columns; the collision that follows is the same
 // arithmetic as the fused one, so the populations are the same bits.
-template <CollisionOperator kOp, bool kLes, bool kForce, class Stream, class Record>
+template <CollisionOperator kOp, bool kLes, bool kForce, class Real, class Stream, class Record>
 inline void collide_columns(int begin, int end, const KernelInputs& k, Stream&& stream,
-                            double* const (&dst)[kQ3], Record&& record) {
+                            Real* const (&dst)[kQ3], Record&& record) {
   if constexpr (!kLes) {
     for (int x = begin; x < end; ++x) {
       double f[kQ3];
@@ -228,16 +247,23 @@ PipeFluidSolver::PipeFluidSolver(const PipeLatticeParameters& lattice,
           lattice.boundary == CrossSectionBoundary::kPeriodic || section_.is_fluid(j, k);
   if (lattice.boundary != CrossSectionBoundary::kPeriodic) links_ = lbm::wall_links(section_);
   slab_ = axis_slab(lattice.nx, comm.rank(), comm.ranks());
-  current_ = PipeLattice(slab_.planes, n);
-  next_ = PipeLattice(slab_.planes, n);
-  plan_rows();
-  // Solid cells keep rest equilibrium in both lattices; nothing reads them.
-  for (PipeLattice* field : {&current_, &next_})
+  if (lattice.precision == PopulationPrecision::kFloat32) populations_.emplace<Populations<float>>();
+  std::visit(
+      [&](auto& pop) {
+        using Real = std::remove_reference_t<decltype(pop.current.raw()[0])>;
+        pop.current = BasicPipeLattice<Real>(slab_.planes, n);
+        pop.next = BasicPipeLattice<Real>(slab_.planes, n);
+        // Solid cells keep rest equilibrium in both lattices; nothing reads them.
+        for (BasicPipeLattice<Real>* field : {&pop.current, &pop.next})
 #pragma GCC unroll 32
-    for (int i = 0; i < kQ3; ++i) std::fill_n(field->direction(i), field->cells(), L::kWeight[i]);
-  const std::size_t plane = std::size_t(n) * n;
-  ghost_below_.assign(kQ3 * plane, 0.0);
-  ghost_above_.assign(kQ3 * plane, 0.0);
+          for (int i = 0; i < kQ3; ++i)
+            std::fill_n(field->direction(i), field->cells(), store_population<Real, L>(L::kWeight[i], i));
+        const std::size_t plane = std::size_t(n) * n;
+        pop.ghost_below.assign(kQ3 * plane, Real(0));
+        pop.ghost_above.assign(kQ3 * plane, Real(0));
+      },
+      populations_);
+  plan_rows();
   const std::size_t crossing = crossing_directions() * fluid_rows_.size();
   halo_send_below_.assign(crossing, 0.0);
   halo_send_above_.assign(crossing, 0.0);
@@ -300,7 +326,7 @@ void PipeFluidSolver::plan_rows() {
     }
   }
   layer_begin_.push_back(fluid_rows_.size());
-  layer_sums_.assign((layer_begin_.size() - 1) * kSumsPerPlane * std::size_t(current_.nx()), 0.0);
+  layer_sums_.assign((layer_begin_.size() - 1) * kSumsPerPlane * std::size_t(nx()), 0.0);
   row_relaxation_.assign(fluid_rows_.size(), {collision_.tau0, 1.0 / collision_.tau0});
   std::size_t wall_rows = 0;
   for (const RowPlan& plan : fluid_rows_) wall_rows += plan.has_wall_links ? 1 : 0;
@@ -330,7 +356,7 @@ void PipeFluidSolver::set_radial_bins(std::span<const int> bin_of_cell, int bins
   }
   bins_ = bins;
   const std::size_t layers = layer_begin_.size() - 1;
-  layer_bin_sums_.assign(layers * bins * 2 * std::size_t(current_.nx()), 0.0);
+  layer_bin_sums_.assign(layers * bins * 2 * std::size_t(nx()), 0.0);
   bin_mass_.assign(bins, 0.0);
   bin_momentum_x_.assign(bins, 0.0);
 }
@@ -338,18 +364,24 @@ void PipeFluidSolver::set_radial_bins(std::span<const int> bin_of_cell, int bins
 void PipeFluidSolver::initialize_equilibrium(std::span<const double> rho, std::span<const double> ux,
                                              std::span<const double> uy,
                                              std::span<const double> uz) {
-  const std::size_t cells = current_.cells();
+  const std::size_t cells = this->cells();
   if (rho.size() != cells || ux.size() != cells || uy.size() != cells || uz.size() != cells)
     throw std::invalid_argument("PipeFluidSolver::initialize_equilibrium: field size mismatch");
-  const int nx = current_.nx();
-  for (const RowPlan& plan : fluid_rows_) {
-    for (int x = 0; x < nx; ++x) {
-      const std::size_t c = std::size_t(plan.row) * nx + x;
+  const int nx = this->nx();
+  std::visit(
+      [&](auto& pop) {
+        using Real = std::remove_reference_t<decltype(pop.current.raw()[0])>;
+        for (const RowPlan& plan : fluid_rows_) {
+          for (int x = 0; x < nx; ++x) {
+            const std::size_t c = std::size_t(plan.row) * nx + x;
 #pragma GCC unroll 32
-      for (int i = 0; i < kQ3; ++i)
-        current_.direction(i)[c] = lattice_equilibrium<L>(i, rho[c], {ux[c], uy[c], uz[c]});
-    }
-  }
+            for (int i = 0; i < kQ3; ++i)
+              pop.current.direction(i)[c] = store_population<Real, L>(
+                  lattice_equilibrium<L>(i, rho[c], {ux[c], uy[c], uz[c]}), i);
+          }
+        }
+      },
+      populations_);
   exchange_halo();
 }
 
@@ -358,8 +390,9 @@ namespace {
 // One row: the seam columns (every column when nx < 3) read the ghost planes
 // beyond the slab; the interior is one loop over unit-stride sources. Each
 // column's moments are added to its plane's sums; returns the row's largest u^2.
-template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallRow, bool kWallFunction>
-double stream_collide_row(const KernelInputs k, const RowPointers& p, int nx,
+template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallRow, bool kWallFunction,
+          class Real>
+double stream_collide_row(const KernelInputs k, const RowPointers<Real>& p, int nx,
                           const PlaneSums& sums) {
   double seam_max_u2 = 0;
   const auto add = [&sums, &seam_max_u2](int x, const LatticeCollided<L>& c) {
@@ -378,8 +411,8 @@ double stream_collide_row(const KernelInputs k, const RowPointers& p, int nx,
       double v1[kQ3], v2[kQ3];
 #pragma GCC unroll 32
       for (int i = 0; i < kQ3; ++i) {
-        v1[i] = seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx);
-        v2[i] = seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx);
+        v1[i] = widened(seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx), i);
+        v2[i] = widened(seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx), i);
       }
       add(x, wall_function_cell<kOp, kLes>(v1, v2, p, x, k));
     }
@@ -389,8 +422,8 @@ double stream_collide_row(const KernelInputs k, const RowPointers& p, int nx,
     double v1[kQ3], v2[kQ3];
 #pragma GCC unroll 32
     for (int i = 0; i < kQ3; ++i) {
-      v1[i] = seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx);
-      v2[i] = seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx);
+      v1[i] = widened(seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx), i);
+      v2[i] = widened(seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx), i);
     }
     stream_cell<kWallRow>(f, v1, v2, p, k.conserve_mass);
   };
@@ -399,9 +432,9 @@ double stream_collide_row(const KernelInputs k, const RowPointers& p, int nx,
     if (nx == 1) return seam_max_u2;
   }
   // Local copies: the stores through dst must not make the compiler reload them.
-  const double* s1[kQ3];
-  const double* s2[kQ3];
-  double* dst[kQ3];
+  const Real* s1[kQ3];
+  const Real* s2[kQ3];
+  Real* dst[kQ3];
   double a[kQ3], b[kQ3];
   for (int i = 0; i < kQ3; ++i) {
     s1[i] = p.s1[i];
@@ -430,14 +463,14 @@ double stream_collide_row(const KernelInputs k, const RowPointers& p, int nx,
       double gain = 0;
 #pragma GCC unroll 32
       for (int i = 0; i < kQ3; ++i) {
-        const double v1 = s1[i][x], v2 = s2[i][x];
+        const double v1 = widened(s1[i][x], i), v2 = widened(s2[i][x], i);
         f[i] = a[i] * v1 + b[i] * v2;
         gain += (a[i] - 1.0) * v1 + b[i] * v2;
       }
       if (conserve_mass) f[0] -= gain;
     } else {
 #pragma GCC unroll 32
-      for (int i = 0; i < kQ3; ++i) f[i] = s1[i][x];
+      for (int i = 0; i < kQ3; ++i) f[i] = widened(s1[i][x], i);
     }
   };
   collide_columns<kOp, kLes, kForce>(1, nx - 1, k, interior_stream, dst,
@@ -463,16 +496,16 @@ double stream_collide_row(const KernelInputs k, const RowPointers& p, int nx,
   return max_u2;
 }
 
-template <CollisionOperator kOp, bool kLes, bool kForce>
-double dispatch_row(const KernelInputs& k, const RowPointers& p, int nx, bool wall_row,
+template <CollisionOperator kOp, bool kLes, bool kForce, class Real>
+double dispatch_row(const KernelInputs& k, const RowPointers<Real>& p, int nx, bool wall_row,
                     const PlaneSums& sums) {
   if (!wall_row) return stream_collide_row<kOp, kLes, kForce, false, false>(k, p, nx, sums);
   return k.wall_function ? stream_collide_row<kOp, kLes, kForce, true, true>(k, p, nx, sums)
                          : stream_collide_row<kOp, kLes, kForce, true, false>(k, p, nx, sums);
 }
 
-template <CollisionOperator kOp>
-double dispatch_les_force(const KernelInputs& k, const RowPointers& p, int nx, bool wall_row,
+template <CollisionOperator kOp, class Real>
+double dispatch_les_force(const KernelInputs& k, const RowPointers<Real>& p, int nx, bool wall_row,
                         bool les, bool force, const PlaneSums& sums) {
   if (les) return force ? dispatch_row<kOp, true, true>(k, p, nx, wall_row, sums)
                         : dispatch_row<kOp, true, false>(k, p, nx, wall_row, sums);
@@ -483,6 +516,11 @@ double dispatch_les_force(const KernelInputs& k, const RowPointers& p, int nx, b
 }  // namespace
 
 PipeStepTotals PipeFluidSolver::step() {
+  return std::visit([this](auto& pop) { return step_on(pop); }, populations_);
+}
+
+template <class Real>
+PipeStepTotals PipeFluidSolver::step_on(Populations<Real>& pop) {
   const double cs = collision_.smagorinsky_constant;
   const KernelInputs base{{collision_.tau0, 1.0 / collision_.tau0},
                           18.0 * cs * cs,
@@ -495,7 +533,7 @@ PipeStepTotals PipeFluidSolver::step() {
                           wall_share_};
   const bool les = cs != 0.0;
   const bool force = accel_[0] != 0.0 || accel_[1] != 0.0 || accel_[2] != 0.0;
-  const int nx = current_.nx();
+  const int nx = this->nx();
   const std::size_t plane = std::size_t(section_.n) * section_.n;
   const long layers = static_cast<long>(layer_begin_.size()) - 1;
   double max_u2 = 0;
@@ -529,24 +567,24 @@ PipeStepTotals PipeFluidSolver::step() {
       } else {
         plane_sums.bin_mass = plane_sums.bin_mx = nullptr;
       }
-      RowPointers p;
+      RowPointers<Real> p;
 #pragma GCC unroll 32
       for (int i = 0; i < kQ3; ++i) {
         const Pull& pull = plan.pulls[i];
-        p.row1[i] = current_.direction(pull.dir1) + std::ptrdiff_t(pull.row1) * nx;
-        p.row2[i] = current_.direction(pull.dir2) + std::ptrdiff_t(pull.row2) * nx;
-        p.below1[i] = ghost_below_.data() + pull.dir1 * plane + pull.row1;
-        p.below2[i] = ghost_below_.data() + pull.dir2 * plane + pull.row2;
-        p.above1[i] = ghost_above_.data() + pull.dir1 * plane + pull.row1;
-        p.above2[i] = ghost_above_.data() + pull.dir2 * plane + pull.row2;
+        p.row1[i] = pop.current.direction(pull.dir1) + std::ptrdiff_t(pull.row1) * nx;
+        p.row2[i] = pop.current.direction(pull.dir2) + std::ptrdiff_t(pull.row2) * nx;
+        p.below1[i] = pop.ghost_below.data() + pull.dir1 * plane + pull.row1;
+        p.below2[i] = pop.ghost_below.data() + pull.dir2 * plane + pull.row2;
+        p.above1[i] = pop.ghost_above.data() + pull.dir1 * plane + pull.row1;
+        p.above2[i] = pop.ghost_above.data() + pull.dir2 * plane + pull.row2;
         p.shift1[i] = pull.shift1;
         p.shift2[i] = pull.shift2;
         p.s1[i] = p.row1[i] + pull.shift1;
         p.s2[i] = p.row2[i] + pull.shift2;
         p.a[i] = pull.a;
         p.b[i] = pull.b;
-        p.dst[i] = next_.direction(i) + std::ptrdiff_t(plan.row) * nx;
-        p.self[i] = current_.direction(i) + std::ptrdiff_t(plan.row) * nx;
+        p.dst[i] = pop.next.direction(i) + std::ptrdiff_t(plan.row) * nx;
+        p.self[i] = pop.current.direction(i) + std::ptrdiff_t(plan.row) * nx;
         p.wall_term[i] = plan.wall_term[i];
       }
       const double row_max_u2 =
@@ -559,8 +597,8 @@ PipeStepTotals PipeFluidSolver::step() {
     }
   }
   }
-  current_.raw().swap(next_.raw());
-  exchange_halo();
+  pop.current.raw().swap(pop.next.raw());
+  exchange_halo_on(pop);
   // Each plane's sums over the layers in order, then the planes in global order
   // (axis_totals): the totals depend on neither the thread nor the rank count.
   // The largest u^2 rides along as a fifth column of the first plane; the
@@ -591,17 +629,23 @@ PipeStepTotals PipeFluidSolver::step() {
 }
 
 void PipeFluidSolver::exchange_halo() {
+  std::visit([this](auto& pop) { exchange_halo_on(pop); }, populations_);
+}
+
+template <class Real>
+void PipeFluidSolver::exchange_halo_on(Populations<Real>& pop) {
   // Every pull of direction d reads column x - c_x(d) or x (plan_rows), so only
   // the five directions with c_x = +1 leave a slab through its top plane and the
   // five with c_x = -1 through its bottom one, of the fluid rows only: a fifth
-  // of the bytes of whole ghost planes.
-  const int nx = current_.nx();
+  // of the bytes of whole ghost planes. The buffers are doubles; a stored float
+  // survives float -> double -> float exactly.
+  const int nx = this->nx();
   const std::size_t plane = std::size_t(section_.n) * section_.n;
   std::size_t up = 0, down = 0;
   for (int i = 0; i < kQ3; ++i) {
     if (L::kC[i][0] == 0) continue;
     for (const RowPlan& r : fluid_rows_) {
-      const double* row = current_.direction(i) + std::size_t(r.row) * nx;
+      const Real* row = pop.current.direction(i) + std::size_t(r.row) * nx;
       if (L::kC[i][0] > 0)
         halo_send_above_[up++] = row[nx - 1];
       else
@@ -615,20 +659,22 @@ void PipeFluidSolver::exchange_halo() {
     if (L::kC[i][0] == 0) continue;
     for (const RowPlan& r : fluid_rows_) {
       if (L::kC[i][0] > 0)
-        ghost_below_[i * plane + r.row] = halo_from_below_[up++];
+        pop.ghost_below[i * plane + r.row] = static_cast<Real>(halo_from_below_[up++]);
       else
-        ghost_above_[i * plane + r.row] = halo_from_above_[down++];
+        pop.ghost_above[i * plane + r.row] = static_cast<Real>(halo_from_above_[down++]);
     }
   }
-  if (lattice_.closed_ends) reflect_at_end_walls();
+  if (lattice_.closed_ends) reflect_at_end_walls(pop);
 }
 
-void PipeFluidSolver::reflect_at_end_walls() {
+template <class Real>
+void PipeFluidSolver::reflect_at_end_walls(Populations<Real>& pop) {
   // A plain pull of direction i into cell (x_end, j, k) reads the ghost of row
   // (j - c_y, k - c_z); for a wall half-way beyond the end plane it must return
   // the cell's own outgoing f_opp(i), so that ghost holds it. Pulls from rows
-  // outside the cross-section were already replaced by its wall links.
-  const int nx = current_.nx(), n = section_.n;
+  // outside the cross-section were already replaced by its wall links. The
+  // ghost of direction i holds a stored f_opp(i), of the same weight as f_i.
+  const int nx = this->nx(), n = section_.n;
   const std::size_t plane = std::size_t(n) * n;
   const bool bottom = slab_.first == 0;
   const bool top = slab_.first + slab_.planes == slab_.global_planes;
@@ -636,8 +682,8 @@ void PipeFluidSolver::reflect_at_end_walls() {
     const int cx = L::kC[i][0];
     if (cx == 0 || (cx > 0 && !bottom) || (cx < 0 && !top)) continue;
     const int column = cx > 0 ? 0 : nx - 1;
-    std::vector<double>& ghost = cx > 0 ? ghost_below_ : ghost_above_;
-    const double* outgoing = current_.direction(L::opposite(i));
+    std::vector<Real>& ghost = cx > 0 ? pop.ghost_below : pop.ghost_above;
+    const Real* outgoing = pop.current.direction(L::opposite(i));
     for (const RowPlan& r : fluid_rows_) {
       int j = r.row % n + L::kC[i][1], k = r.row / n + L::kC[i][2];
       if (lattice_.boundary == CrossSectionBoundary::kPeriodic) {
@@ -650,20 +696,25 @@ void PipeFluidSolver::reflect_at_end_walls() {
   }
 }
 
-double PipeFluidSolver::source(int dir, int row, int x) const {
-  const std::size_t ghost = std::size_t(dir) * section_.n * section_.n + row;
-  if (x < 0) return ghost_below_[ghost];
-  if (x >= current_.nx()) return ghost_above_[ghost];
-  return current_.direction(dir)[std::size_t(row) * current_.nx() + x];
+template <class Real>
+double PipeFluidSolver::source(const Populations<Real>& pop, int n, int dir, int row, int x) {
+  const std::size_t ghost = std::size_t(dir) * n * n + row;
+  const int nx = pop.current.nx();
+  const Real stored = x < 0     ? pop.ghost_below[ghost]
+                      : x >= nx ? pop.ghost_above[ghost]
+                                : pop.current.direction(dir)[std::size_t(row) * nx + x];
+  return widened(stored, dir);
 }
 
-void PipeFluidSolver::pull_cell(const RowPlan& plan, int x, double (&f)[kQ3]) const {
+template <class Real>
+void PipeFluidSolver::pull_cell(const Populations<Real>& pop, const RowPlan& plan, int x,
+                                double (&f)[kQ3]) const {
   double gain = 0;
 #pragma GCC unroll 32
   for (int i = 0; i < kQ3; ++i) {
     const Pull& pull = plan.pulls[i];
-    const double v1 = source(pull.dir1, pull.row1, x + pull.shift1);
-    const double v2 = source(pull.dir2, pull.row2, x + pull.shift2);
+    const double v1 = source(pop, section_.n, pull.dir1, pull.row1, x + pull.shift1);
+    const double v2 = source(pop, section_.n, pull.dir2, pull.row2, x + pull.shift2);
     f[i] = pull.a * v1 + pull.b * v2;
     gain += (pull.a - 1.0) * v1 + pull.b * v2;
   }
@@ -671,41 +722,77 @@ void PipeFluidSolver::pull_cell(const RowPlan& plan, int x, double (&f)[kQ3]) co
 }
 
 double PipeFluidSolver::base_relaxation(std::size_t cell) const {
-  const int plan = plan_of_row_.at(cell / current_.nx());
+  const int plan = plan_of_row_.at(cell / nx());
   if (plan < 0) throw std::invalid_argument("PipeFluidSolver::base_relaxation: a solid cell");
   return row_relaxation_[plan].tau0;
 }
 
 void PipeFluidSolver::streamed_populations(std::size_t cell, double (&f)[kQ3]) const {
-  const int nx = current_.nx();
+  const int nx = this->nx();
   const int plan = plan_of_row_.at(cell / nx);
   if (plan < 0) throw std::invalid_argument("PipeFluidSolver::streamed_populations: a solid cell");
-  pull_cell(fluid_rows_[plan], static_cast<int>(cell % nx), f);
+  std::visit([&](const auto& pop) { pull_cell(pop, fluid_rows_[plan], static_cast<int>(cell % nx), f); },
+             populations_);
+}
+
+const PipeLattice& PipeFluidSolver::current() const {
+  if (const auto* pop = std::get_if<Populations<double>>(&populations_)) return pop->current;
+  throw std::logic_error("PipeFluidSolver::current(): the lattice stores float32 (fluid.precision)");
+}
+
+PipeLattice& PipeFluidSolver::current() {
+  return const_cast<PipeLattice&>(std::as_const(*this).current());
+}
+
+std::vector<double> PipeFluidSolver::stored_populations() const {
+  return std::visit([](const auto& pop) { return pop.current.unpadded(); }, populations_);
+}
+
+void PipeFluidSolver::restore_stored_populations(std::span<const double> stored) {
+  const std::size_t cells = this->cells();
+  if (stored.size() != kQ3 * cells)
+    throw std::invalid_argument("PipeFluidSolver::restore_stored_populations: " +
+                                std::to_string(stored.size()) + " values for a slab that holds " +
+                                std::to_string(kQ3 * cells));
+  std::visit(
+      [&](auto& pop) {
+        using Real = std::remove_reference_t<decltype(pop.current.raw()[0])>;
+        for (int i = 0; i < kQ3; ++i)
+          std::transform(stored.begin() + std::ptrdiff_t(i * cells),
+                         stored.begin() + std::ptrdiff_t((i + 1) * cells), pop.current.direction(i),
+                         [](double v) { return static_cast<Real>(v); });
+      },
+      populations_);
+  exchange_halo();
 }
 
 void PipeFluidSolver::compute_macroscopic(PipeMacroscopic& out) const {
-  const std::size_t cells = current_.cells();
+  const std::size_t cells = this->cells();
   out.rho.assign(cells, 0.0);
   out.ux.assign(cells, 0.0);
   out.uy.assign(cells, 0.0);
   out.uz.assign(cells, 0.0);
-  const int nx = current_.nx();
+  const int nx = this->nx();
   const Vector<3> g{accel_[0], accel_[1], accel_[2]};
   const long rows = static_cast<long>(fluid_rows_.size());
+  std::visit(
+      [&](const auto& pop) {
 #pragma omp parallel for schedule(static)
-  for (long r = 0; r < rows; ++r) {
-    const RowPlan& plan = fluid_rows_[r];
-    for (int x = 0; x < nx; ++x) {
-      double f[kQ3];
-      pull_cell(plan, x, f);
-      const Moments<L> m = lattice_moments<L>(f, g);
-      const std::size_t c = std::size_t(plan.row) * nx + x;
-      out.rho[c] = m.rho;
-      out.ux[c] = m.u[0];
-      out.uy[c] = m.u[1];
-      out.uz[c] = m.u[2];
-    }
-  }
+        for (long r = 0; r < rows; ++r) {
+          const RowPlan& plan = fluid_rows_[r];
+          for (int x = 0; x < nx; ++x) {
+            double f[kQ3];
+            pull_cell(pop, plan, x, f);
+            const Moments<L> m = lattice_moments<L>(f, g);
+            const std::size_t c = std::size_t(plan.row) * nx + x;
+            out.rho[c] = m.rho;
+            out.ux[c] = m.u[0];
+            out.uy[c] = m.u[1];
+            out.uz[c] = m.u[2];
+          }
+        }
+      },
+      populations_);
 }
 
 }  // namespace pf::lbm

@@ -13,11 +13,14 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <variant>
 #include <vector>
 
 #include "engine/core/axis_slabs.hpp"
 #include "engine/lbm/collision.hpp"
 #include "engine/lbm/d3q19.hpp"
+#include "engine/lbm/pipe_lattice.hpp"
+#include "engine/lbm/population_storage.hpp"
 #include "engine/lbm/pipe_wall_model.hpp"
 #include "engine/lbm/round_pipe_wall.hpp"
 
@@ -47,49 +50,9 @@ struct PipeLatticeParameters {
   // cell's rest population, so the lattice keeps its mass to round-off
   // (docs/method.md section 9).
   bool conserve_mass = true;
-};
-
-// The population i of cell (x, j, k) lives at f[i * stride + (k * n + j) * nx + x]:
-// one contiguous array per direction, rows of nx cells along the axis. The
-// stride is the cell count padded to an odd number of cache lines: with a
-// power-of-two lattice (64^3, 256^3) the 19 arrays would otherwise start on
-// the same cache sets, and the kernel's 38 streams would evict each other
-// (a 64^3 copy ran 3.5x slower than a 62^3 one, bench/README.md).
-class PipeLattice {
- public:
-  PipeLattice() = default;
-  PipeLattice(int nx, int n)
-      : nx_(nx), n_(n), cells_(std::size_t(nx) * n * n), stride_(padded_stride(cells_)),
-        data_(D3Q19::kQ * stride_) {}
-  int nx() const { return nx_; }
-  int n() const { return n_; }
-  std::size_t cells() const { return cells_; }
-  std::size_t stride() const { return stride_; }
-  std::size_t index(int x, int j, int k) const { return (std::size_t(k) * n_ + j) * nx_ + x; }
-  double* direction(int i) { return data_.data() + i * stride_; }
-  const double* direction(int i) const { return data_.data() + i * stride_; }
-  // Every population direction by direction without the padding (19 x cells values).
-  std::vector<double> unpadded() const {
-    std::vector<double> out;
-    out.reserve(D3Q19::kQ * cells_);
-    for (int i = 0; i < D3Q19::kQ; ++i) out.insert(out.end(), direction(i), direction(i) + cells_);
-    return out;
-  }
-  // The storage, padding included (it stays zero): for swapping and comparing whole lattices.
-  std::vector<double>& raw() { return data_; }
-  const std::vector<double>& raw() const { return data_; }
-
-  static std::size_t padded_stride(std::size_t cells) {
-    constexpr std::size_t kLine = 64 / sizeof(double);
-    std::size_t lines = (cells + kLine - 1) / kLine;
-    if (lines % 2 == 0) ++lines;
-    return lines * kLine;
-  }
-
- private:
-  int nx_ = 0, n_ = 0;
-  std::size_t cells_ = 0, stride_ = 0;
-  std::vector<double> data_;
+  // How the populations are stored (population_storage.hpp); the arithmetic
+  // is float64 either way.
+  PopulationPrecision precision = PopulationPrecision::kFloat64;
 };
 
 // Sums over the fluid cells of one stream_collide() on all ranks, reduced in a fixed order.
@@ -111,11 +74,14 @@ class PipeFluidSolver {
   PipeFluidSolver(const PipeLatticeParameters& lattice, const CollisionParameters& collision,
                   SlabCommunicator& comm = single_rank());
 
-  int nx() const { return current_.nx(); }  // this rank's planes
-  int n() const { return current_.n(); }  // cells along y and z
+  int nx() const { return slab_.planes; }  // this rank's planes
+  int n() const { return section_.n; }  // cells along y and z
   const AxisSlab& slab() const { return slab_; }
   SlabCommunicator& communicator() const { return comm_; }
-  std::size_t cells() const { return current_.cells(); }  // this rank's
+  std::size_t cells() const { return std::size_t(nx()) * n() * n(); }  // this rank's
+  // Cell (x, j, k) of this rank's slab, as BasicPipeLattice::index.
+  std::size_t index(int x, int j, int k) const { return (std::size_t(k) * n() + j) * nx() + x; }
+  PopulationPrecision precision() const { return lattice_.precision; }
   std::size_t fluid_cells() const { return fluid_rows_.size() * std::size_t(nx()); }
   std::size_t global_fluid_cells() const { return fluid_rows_.size() * std::size_t(slab_.global_planes); }
   const PipeLatticeParameters& lattice() const { return lattice_; }
@@ -168,8 +134,17 @@ class PipeFluidSolver {
   // step() for the cells its spheres cover.
   void streamed_populations(std::size_t cell, double (&f)[D3Q19::kQ]) const;
 
-  const PipeLattice& current() const { return current_; }
-  PipeLattice& current() { return current_; }
+  // The float64 lattice itself, for readers and writers of single
+  // populations (the 3D IMB); under float32 storage these throw.
+  const PipeLattice& current() const;
+  PipeLattice& current();
+  // This rank's current populations exactly as stored, direction by direction
+  // without padding (19 x cells()): f_i under float64, f_i - w_i under float32
+  // (each a float widened exactly), for checkpoints and bit comparisons.
+  std::vector<double> stored_populations() const;
+  // Replaces them (rounded to the storage type: exact for values that
+  // stored_populations() gave) and exchanges the ghost planes (collective).
+  void restore_stored_populations(std::span<const double> stored);
 
  private:
   // Where population i of a row's cells comes from: a f_in(dir1, row1, x + shift1)
@@ -190,12 +165,30 @@ class PipeFluidSolver {
     std::array<double, 2> radial;
     std::array<double, D3Q19::kQ> wall_term;
   };
+  // This rank's populations in one storage type: the pull kernel's two
+  // lattices and the planes below the slab (x = -1) and above it (x = nx()),
+  // index dir * n^2 + row, of which only the directions that stream across
+  // are filled. The ghost planes hold the neighbour rank's stored values, so
+  // that a seam cell reads the same bits on any number of ranks.
+  template <class Real>
+  struct Populations {
+    BasicPipeLattice<Real> current, next;
+    std::vector<Real> ghost_below, ghost_above;
+  };
   void plan_rows();
+  template <class Real>
+  PipeStepTotals step_on(Populations<Real>& pop);
+  template <class Real>
+  void exchange_halo_on(Populations<Real>& pop);
   // closed_ends: the ghost planes beyond x = 0 and x = nx as half-way bounce-back.
-  void reflect_at_end_walls();
+  template <class Real>
+  void reflect_at_end_walls(Populations<Real>& pop);
   // Population `dir` of lattice row `row` at local column x, -1 and nx() being the ghost planes.
-  double source(int dir, int row, int x) const;
-  void pull_cell(const RowPlan& plan, int x, double (&f)[D3Q19::kQ]) const;
+  template <class Real>
+  static double source(const Populations<Real>& pop, int n, int dir, int row, int x);
+  template <class Real>
+  void pull_cell(const Populations<Real>& pop, const RowPlan& plan, int x,
+                 double (&f)[D3Q19::kQ]) const;
 
   PipeLatticeParameters lattice_;
   CollisionParameters collision_;
@@ -207,10 +200,7 @@ class PipeFluidSolver {
   std::array<double, 3> accel_{};
   SlabCommunicator& comm_;
   AxisSlab slab_;
-  PipeLattice current_, next_;
-  // The plane below the slab (x = -1) and the one above (x = nx()), index
-  // dir * n^2 + row; only the directions that stream across are filled.
-  std::vector<double> ghost_below_, ghost_above_;
+  std::variant<Populations<double>, Populations<float>> populations_;
   std::vector<double> halo_send_below_, halo_send_above_, halo_from_below_, halo_from_above_;
   // fluid_rows_[layer_begin_[l] .. layer_begin_[l + 1]) share one k: the unit of
   // the OpenMP loop, each with its own per-plane sums (kSumsPerPlane x nx()).

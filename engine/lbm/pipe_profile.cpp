@@ -36,7 +36,7 @@ void pipe_power_law_fields(const PowerLawProfile& profile, const PipeFluidSolver
       for (int global_x = 0; global_x < slab.global_planes; ++global_x) {
         const int x = global_x - slab.first;
         const bool mine = x >= 0 && x < slab.planes;
-        const std::size_t c = mine ? solver.current().index(x, j, k) : 0;
+        const std::size_t c = mine ? solver.index(x, j, k) : 0;
         if (mine) fields.ux[c] = u;
         if (amplitude > 0) {
           const double du = noise(rng), dv = noise(rng), dw = noise(rng);

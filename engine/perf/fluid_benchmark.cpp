@@ -71,17 +71,19 @@ Throughput measure_in_place_limit(int nx, int ny, double min_seconds) {
 }
 
 namespace {
-lbm::PipeLatticeParameters pipe_lattice(int nx, double diameter) {
+lbm::PipeLatticeParameters pipe_lattice(int nx, double diameter,
+                                        lbm::PopulationPrecision precision) {
   lbm::PipeLatticeParameters p;
   p.nx = nx;
   p.diameter = diameter;
+  p.precision = precision;
   return p;
 }
 }  // namespace
 
 Throughput measure_pipe_fluid(int nx, double diameter, const lbm::CollisionParameters& collision,
-                              double min_seconds) {
-  lbm::PipeFluidSolver solver(pipe_lattice(nx, diameter), collision);
+                              double min_seconds, lbm::PopulationPrecision precision) {
+  lbm::PipeFluidSolver solver(pipe_lattice(nx, diameter, precision), collision);
   lbm::PowerLawProfile profile;
   profile.centreline_velocity = 0.01;
   profile.perturbation = 1e-3;

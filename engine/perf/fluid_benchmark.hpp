@@ -40,7 +40,8 @@ Throughput measure_in_place_limit(int nx, int ny, double min_seconds);
 // for its 19 arrays (2 * 19 * 8 bytes per cell update) over the whole lattice.
 inline constexpr double kPipeBytesPerCellUpdate = 2 * 19 * 8;
 Throughput measure_pipe_fluid(int nx, double diameter, const lbm::CollisionParameters& collision,
-                              double min_seconds);
+                              double min_seconds,
+                              lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64);
 Throughput measure_pipe_stream_limit(int nx, double diameter, double min_seconds);
 
 }  // namespace pf::perf

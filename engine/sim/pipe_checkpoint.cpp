@@ -25,7 +25,8 @@ struct ParsedPipeCheckpoint {
   CheckpointMeta meta;
   int n = 0;
   std::array<double, 3> body_acceleration{};
-  std::vector<double> populations;  // the whole pipe's
+  lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64;
+  std::vector<double> populations;  // the whole pipe's, as stored
   double drive_integral = 0, drive_acceleration = 0, last_bulk_velocity = 0;
   std::vector<double> wall_model_velocity;
   SphereRunState particles;
@@ -154,6 +155,11 @@ ParsedPipeCheckpoint parse_pipe_checkpoint(const std::string& path, bool meta_on
       out.meta.ny = out.n;
     } else if (tag == kFluidTag) {
       for (double& a : out.body_acceleration) a = c.get<double>();
+      const auto precision = c.get<std::int32_t>();
+      if (precision != static_cast<std::int32_t>(lbm::PopulationPrecision::kFloat64) &&
+          precision != static_cast<std::int32_t>(lbm::PopulationPrecision::kFloat32))
+        c.corrupt("unknown population precision " + std::to_string(precision));
+      out.precision = static_cast<lbm::PopulationPrecision>(precision);
       out.populations = c.get_doubles();
     } else if (tag == kDriveTag) {
       out.drive_integral = c.get<double>();
@@ -197,9 +203,11 @@ void write_pipe_checkpoint(const std::string& path, PipeSimulation& simulation,
   const lbm::PipeFluidSolver& fluid = simulation.fluid();
   SlabCommunicator& comm = fluid.communicator();
   const std::size_t rows = std::size_t(fluid.n()) * fluid.n();
+  const std::vector<double> stored = fluid.stored_populations();
   std::vector<double> populations, direction;
   for (int i = 0; i < lbm::D3Q19::kQ; ++i) {
-    gather_rows_to_first(comm, fluid.slab(), rows, {fluid.current().direction(i), fluid.cells()},
+    gather_rows_to_first(comm, fluid.slab(), rows,
+                         std::span<const double>(stored).subspan(i * fluid.cells(), fluid.cells()),
                          direction);
     populations.insert(populations.end(), direction.begin(), direction.end());
   }
@@ -218,6 +226,7 @@ void write_pipe_checkpoint(const std::string& path, PipeSimulation& simulation,
         out.section(kApplicationTag, meta.application);
         ByteBuffer fluid_head;
         for (double a : fluid.body_acceleration()) fluid_head.put(a);
+        fluid_head.put(static_cast<std::int32_t>(fluid.precision()));
         fluid_head.put(static_cast<std::uint64_t>(populations.size()));
         out.section(kFluidTag, fluid_head.bytes(), populations.data(),
                     populations.size() * sizeof(double));
@@ -261,6 +270,11 @@ CheckpointMeta restore_pipe_checkpoint(const std::string& path, PipeSimulation& 
                           " x " + std::to_string(parsed.n) + " x " + std::to_string(parsed.n) +
                           " lattice, this scene has " + std::to_string(slab.global_planes) +
                           " x " + std::to_string(fluid.n()) + " x " + std::to_string(fluid.n()));
+  if (parsed.precision != fluid.precision())
+    throw CheckpointError("checkpoint " + path + " stores " + lbm::precision_name(parsed.precision) +
+                          " populations, this scene asks for fluid.precision: " +
+                          lbm::precision_name(fluid.precision()) +
+                          "; resume with the precision the run was written with");
   const std::size_t spheres = simulation.spheres() ? simulation.spheres()->spheres().size() : 0;
   if (parsed.particles.bodies.size() != spheres)
     throw CheckpointError("checkpoint " + path + " holds " +

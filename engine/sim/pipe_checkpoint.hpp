@@ -15,8 +15,10 @@ namespace pf::sim {
 // Layout (little-endian, doubles as their bit patterns), after "PF3D" u32 version:
 //   "META"  str scene_hash | i64 step_count | f64 time_s | i32 nx | i32 n (cells along y and z)
 //   "APPL"  the application blob (raw bytes)
-//   "FLUI"  f64 body acceleration x, y, z | u64 count | count x f64 populations of the
-//           whole pipe (population i of cell (x, j, k) at i nx n^2 + (k n + j) nx + x)
+//   "FLUI"  f64 body acceleration x, y, z | i32 precision (lbm::PopulationPrecision:
+//           0 float64, 1 float32) | u64 count | count x f64 populations of the whole pipe
+//           as stored (population i of cell (x, j, k) at i nx n^2 + (k n + j) nx + x;
+//           under float32 f_i - w_i, each a float widened exactly)
 //   "DRIV"  f64 drive_integral | f64 drive_acceleration | f64 last_bulk_velocity
 //   "WALL"  u64 count | count x f64: the near-wall model's radial-bin mean
 //           velocities (count 0 with fluid.wall_model: none)
@@ -28,8 +30,8 @@ namespace pf::sim {
 //           (f64 force[3] | f64 torque[3], lattice units)
 //   "SALT", "STAT"  the saltation records and velocity statistics (diagnostics_sections.hpp)
 //   "END "  the container's checksum.
-// Version 2 added "WALL", version 3 "SPHR", "SALT" and "STAT".
-inline constexpr std::uint32_t kPipeCheckpointFormatVersion = 3;
+// Version 2 added "WALL", version 3 "SPHR", "SALT" and "STAT", version 4 the precision.
+inline constexpr std::uint32_t kPipeCheckpointFormatVersion = 4;
 
 // Collective: every rank calls it, rank 0 gathers the slabs and writes the file
 // (meta's scene_hash and application are used; see write_checkpoint()).

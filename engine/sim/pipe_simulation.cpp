@@ -48,6 +48,7 @@ lbm::PipeLatticeParameters pipe_lattice(const SimulationConfig& c) {
   p.nx = lattice_cells(c.pipe.length_m, c.lattice.dx_m);
   p.boundary = lbm::CrossSectionBoundary::kRoundPipe;
   p.diameter = c.pipe.diameter_m / c.lattice.dx_m;
+  p.precision = c.fluid.precision;
   return p;
 }
 
@@ -64,8 +65,10 @@ PipeLatticeSize pipe_lattice_size(const SimulationConfig& config) {
   const double across = std::ceil(diameter) + 2;
   PipeLatticeSize s;
   s.diameter = diameter;
-  constexpr double kDoublesPerCell = 2 * lbm::D3Q19::kQ + 4;
-  s.bytes = along * across * across * kDoublesPerCell * sizeof(double);
+  const double population_bytes =
+      config.fluid.precision == lbm::PopulationPrecision::kFloat32 ? sizeof(float) : sizeof(double);
+  const double bytes_per_cell = 2 * lbm::D3Q19::kQ * population_bytes + 4 * sizeof(double);
+  s.bytes = along * across * across * bytes_per_cell;
   constexpr double kMaxCells = 1e15;
   if (!(along * across * across < kMaxCells)) return s;  // nx, n and cells stay 0
   s.nx = static_cast<int>(along);
@@ -224,8 +227,7 @@ void PipeSimulation::restore_state(PipeSimulationState state) {
           state.particles.count_problem(spheres_ ? spheres_->spheres().size() : 0, "spheres");
       !problem.empty())
     throw std::invalid_argument("restore_state: " + problem);
-  lbm::PipeLattice& lattice = fluid_.current();
-  const std::size_t cells = lattice.cells();
+  const std::size_t cells = fluid_.cells();
   if (state.populations.size() != lbm::D3Q19::kQ * cells)
     throw std::invalid_argument("restore_state: " + std::to_string(state.populations.size()) +
                                 " populations for a slab that holds " +
@@ -243,10 +245,7 @@ void PipeSimulation::restore_state(PipeSimulationState state) {
                                                 std::move(state.particles.contact_history),
                                                 state.particles.dem_time_s));
   if (wall_model_) update_wall_model(state.wall_model_velocity);
-  for (int i = 0; i < lbm::D3Q19::kQ; ++i)
-    std::copy_n(state.populations.begin() + static_cast<std::ptrdiff_t>(i * cells), cells,
-                lattice.direction(i));
-  fluid_.exchange_halo();
+  fluid_.restore_stored_populations(state.populations);
   fluid_.set_body_acceleration(state.body_acceleration);
   drive_.restore(state.drive_integral, state.drive_acceleration);
   last_bulk_velocity_ = state.last_bulk_velocity;
@@ -297,14 +296,13 @@ double PipeSimulation::fluid_velocity_at_bead_top(const lbm::PipeMacroscopic& m)
   const int k0 = static_cast<int>(std::floor(axis_z - 0.5));
   const int k1 = axis_z - 0.5 == k0 ? k0 : k0 + 1;
   const std::span<const std::size_t> covered = coupling_->covered_cells();
-  const lbm::PipeLattice& lattice = fluid_.current();
   const std::size_t nx = static_cast<std::size_t>(fluid_.nx());
   constexpr bool kSum[2] = {false, false};
   std::vector<double> planes(2 * nx, 0.0);  // per plane: sum u_x, cells
   for (std::size_t x = 0; x < nx; ++x)
     for (int k = k0; k <= k1; ++k) {
       if (!fluid_.is_fluid(j, k)) continue;
-      const std::size_t c = lattice.index(static_cast<int>(x), j, k);
+      const std::size_t c = fluid_.index(static_cast<int>(x), j, k);
       if (std::binary_search(covered.begin(), covered.end(), c)) continue;
       planes[2 * x] += m.ux[c];
       planes[2 * x + 1] += 1.0;

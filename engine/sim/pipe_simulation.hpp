@@ -34,8 +34,9 @@ struct PipeLatticeSize {
   int n = 0;               // cells along y and z (the circle plus one solid layer each side)
   double diameter = 0;     // D / dx
   std::size_t cells = 0;   // nx n^2
-  // Two population lattices of 19 doubles per cell plus the output pass's
-  // four macroscopic fields (PipeMacroscopic).
+  // Two population lattices of 19 values per cell (doubles, or floats under
+  // fluid.precision: float32) plus the output pass's four macroscopic fields
+  // (PipeMacroscopic, doubles).
   double bytes = 0;
 };
 // Sizes beyond 1e15 cells leave nx, n and cells at 0 (bytes and diameter still say how large).
@@ -49,7 +50,9 @@ UnitConverter pipe_units(const SimulationConfig& config);
 // bit-identical to the uninterrupted run.
 struct PipeSimulationState {
   long step_count = 0;
-  std::vector<double> populations;  // this rank's slab, direction by direction (19 x cells)
+  // This rank's slab, direction by direction (19 x cells), as stored
+  // (PipeFluidSolver::stored_populations: f_i - w_i under float32).
+  std::vector<double> populations;
   std::array<double, 3> body_acceleration{};
   double drive_integral = 0;
   double drive_acceleration = 0;

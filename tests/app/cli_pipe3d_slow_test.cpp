@@ -27,12 +27,12 @@ using testing::write_temp_file;
 // byte for byte. Reference: the one-process run; tolerance zero. The .vti
 // files hold the fields as doubles, so equal files are equal fields; the
 // scene is perturbed and pumped, so that the bulk-velocity reduction and the
-// halo exchange both shape the result.
-TEST(CliPipe3d, MpirunTwoRanksWritesTheSameOutputs) {
-  const std::string scene = write_temp_file("mpi_pipe3d.yaml", kSmallPipe);
+// halo exchange both shape the result. `extra` adds settings (the precision).
+void expect_two_ranks_write_the_same_outputs(const std::string& name, const std::string& extra) {
+  const std::string scene = write_temp_file(name + ".yaml", kSmallPipe);
   const std::string one = scene + ".one", two = scene + ".two";
-  const std::string settings =
-      " --quiet --set initial_flow.perturbation=0.05 --set output.vtk=true --set run.threads=1";
+  const std::string settings = " --quiet --set initial_flow.perturbation=0.05 --set output.vtk=true "
+                               "--set run.threads=1" + extra;
   std::filesystem::remove_all(one);
   std::filesystem::remove_all(two);
   const auto r = run_pipeflow("run " + scene + settings + " --out " + one);
@@ -49,6 +49,15 @@ TEST(CliPipe3d, MpirunTwoRanksWritesTheSameOutputs) {
     EXPECT_FALSE(a.empty()) << file;
     EXPECT_TRUE(a == b) << file << " differs between 1 and 2 ranks";
   }
+}
+
+TEST(CliPipe3d, MpirunTwoRanksWritesTheSameOutputs) {
+  expect_two_ranks_write_the_same_outputs("mpi_pipe3d", "");
+}
+
+// The same under float32 storage: the ghost planes carry the stored floats.
+TEST(CliPipe3d, MpirunTwoRanksWritesTheSameOutputsUnderFloat32Storage) {
+  expect_two_ranks_write_the_same_outputs("mpi_pipe3d_float32", " --set fluid.precision=float32");
 }
 
 // A run on 2 ranks stopped by SIGINT leaves a checkpoint that one process

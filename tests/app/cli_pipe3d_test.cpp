@@ -1,7 +1,8 @@
 // `pipeflow check` and `pipeflow run` of a 3D pipe scene (geometry: pipe3d):
 // the run writes flow.csv and summary.json with the D3Q19 lattice's size;
 // check states the memory a scene needs and refuses one that would not fit
-// (the bytes are 2 x 19 + 4 doubles per lattice cell: pipe_simulation.hpp),
+// (the bytes are 2 x 19 + 4 doubles per lattice cell, or 2 x 19 floats + 4
+// doubles under fluid.precision: float32: pipe_simulation.hpp),
 // what pipe3d does not carry is refused with the key named, and spheres write
 // the particle outputs of 2D disks.
 #include <gtest/gtest.h>
@@ -83,6 +84,25 @@ TEST(CliPipe3d, CheckRefusesALatticeThatDoesNotFitInMemory) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("216116544000 bytes"), std::string::npos) << r.output;
+}
+
+// Float32 storage halves the populations' bytes: 10^3 cells x (38 x 4 + 4 x 8) bytes. A
+// water-only run takes it; a scene with spheres is refused with the key named.
+TEST(CliPipe3d, TakesFloat32StorageForWaterOnly) {
+  const std::string scene = write_temp_file("float32_pipe3d.yaml", kSmallPipe);
+  const auto check = run_pipeflow("check " + scene + " --set fluid.precision=float32");
+  ASSERT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_NE(check.output.find("184000 bytes"), std::string::npos) << check.output;
+  const std::string out = scene + ".run";
+  const auto run = run_pipeflow("run " + scene + " --quiet --set fluid.precision=float32 --out " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(nlohmann::json::parse(read_text(out + "/summary.json"))["status"], "completed");
+  const std::string spheres = write_temp_file("float32_spheres_pipe3d.yaml", testing::kSmallPipeWithSpheres);
+  const auto refused = run_pipeflow("check " + spheres + " --set fluid.precision=float32");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("fluid.precision: float32 in pipe3d is for water only"),
+            std::string::npos)
+      << refused.output;
 }
 
 TEST(CliPipe3d, TakesTheWallModel) {

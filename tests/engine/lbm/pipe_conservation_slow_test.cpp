@@ -6,6 +6,11 @@
 // cell and step) may change the total: relative drift below 1e-10. Without the
 // correction the interpolated wall does change the mass, which the second test
 // shows (drift above 1e-10), so the first cannot pass by accident.
+// Under float32 storage the round-off is that of each stored f_i - w_i: 2^-24
+// of |f_i - w_i| <= ~3e-3 here, unbiased, ~1e-9 per cell and step, a random
+// walk of sqrt(steps / cells) ~ 5 times that on the relative total (6 x ~70
+// cells); the bound 1e-7 (one float32 epsilon, as 2D's) leaves margin for that
+// and still catches a systematic leak, as the uncorrected wall's shows.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,11 +22,13 @@
 namespace pf::lbm {
 namespace {
 
-double relative_mass_drift(bool conserve_mass) {
+double relative_mass_drift(bool conserve_mass,
+                           PopulationPrecision precision = PopulationPrecision::kFloat64) {
   PipeLatticeParameters lattice;
   lattice.nx = 6;
   lattice.diameter = 9.3;
   lattice.conserve_mass = conserve_mass;
+  lattice.precision = precision;
   CollisionParameters collision;
   collision.op = CollisionOperator::kRegularized;
   collision.tau0 = 0.55;
@@ -48,6 +55,18 @@ TEST(PipeConservation, InterpolatedWallWithoutCorrectionLeaks) {
   const double drift = relative_mass_drift(false);
   std::printf("relative mass drift without the correction: %.3e\n", drift);
   EXPECT_GT(drift, 1e-10);
+}
+
+TEST(PipeConservation, Float32StorageMassConservedOver10000Steps) {
+  const double drift = relative_mass_drift(true, PopulationPrecision::kFloat32);
+  std::printf("float32 relative mass drift with the correction: %.3e\n", drift);
+  EXPECT_LT(drift, 1e-7);
+}
+
+TEST(PipeConservation, Float32StorageInterpolatedWallWithoutCorrectionLeaks) {
+  const double drift = relative_mass_drift(false, PopulationPrecision::kFloat32);
+  std::printf("float32 relative mass drift without the correction: %.3e\n", drift);
+  EXPECT_GT(drift, 1e-7);
 }
 
 }  // namespace

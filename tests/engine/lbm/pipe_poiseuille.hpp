@@ -17,11 +17,13 @@ struct PoiseuilleResult {
 };
 
 inline PoiseuilleResult pipe_poiseuille(CollisionOperator op, double tau, double diameter,
-                                        WallRule wall = WallRule::kInterpolated) {
+                                        WallRule wall = WallRule::kInterpolated,
+                                        PopulationPrecision precision = PopulationPrecision::kFloat64) {
   PipeLatticeParameters lattice;
   lattice.nx = 1;
   lattice.diameter = diameter;
   lattice.wall = wall;
+  lattice.precision = precision;
   CollisionParameters collision;
   collision.op = op;
   collision.tau0 = tau;
@@ -45,7 +47,7 @@ inline PoiseuilleResult pipe_poiseuille(CollisionOperator op, double tau, double
       if (!solver.is_fluid(j, k)) continue;
       const double r = section.radial_distance(j, k);
       const double exact = g * (radius * radius - r * r) / (4.0 * nu);
-      const double u = m.ux[solver.current().index(0, j, k)];
+      const double u = m.ux[solver.index(0, j, k)];
       err2 += (u - exact) * (u - exact);
       ref2 += exact * exact;
     }

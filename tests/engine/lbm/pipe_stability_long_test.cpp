@@ -8,7 +8,8 @@
 // Without the perturbation the flow stays axisymmetric and would prove nothing.
 // FineLattice: the default operator at dx = 1 mm (100 cells across, dt = 1e-5 s,
 // tau0 = 0.5000075) at the three velocities, on a 0.05 m section for the same 5000
-// steps (0.05 s).
+// steps (0.05 s). Float32Storage: the default operator at dx = 2 mm under
+// fluid.precision: float32 (docs/method.md section 9), the same cases.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,6 +34,7 @@ struct PipeStabilityCase {
   // dx), and the section keeps its 50 planes (0.05 m at dx = 1 mm: half the 2 mm section's length
   // for the same cost per plane ratio; the instability is a local one, of the near-wall cells).
   double dx_m = kDx;
+  PopulationPrecision precision = PopulationPrecision::kFloat64;
 };
 
 // The largest max|u| / U_max over the run (1e9 for a NaN or a runaway), and the step it ended.
@@ -45,6 +47,7 @@ StabilityOutcome run_case(const PipeStabilityCase& c) {
   PipeLatticeParameters lattice;
   lattice.nx = 50;
   lattice.diameter = 0.1 / c.dx_m;
+  lattice.precision = c.precision;
   const double dt = kDt * c.dx_m / kDx;
   CollisionParameters p;
   p.op = c.op;
@@ -77,13 +80,14 @@ std::string case_name(const ::testing::TestParamInfo<PipeStabilityCase>& info) {
   return std::string(c.op == CollisionOperator::kBgk ? "Bgk" : "Regularized") + "Cs" +
          std::to_string(static_cast<int>(std::lround(c.cs * 100))) + "V" +
          std::to_string(static_cast<int>(std::lround(c.velocity_m_s * 10))) +
-         (c.dx_m == kDx ? "" : "Dx" + std::to_string(static_cast<int>(std::lround(c.dx_m * 1e4))));
+         (c.dx_m == kDx ? "" : "Dx" + std::to_string(static_cast<int>(std::lround(c.dx_m * 1e4)))) +
+         (c.precision == PopulationPrecision::kFloat32 ? "Float32" : "");
 }
 
 void report(const PipeStabilityCase& c, const StabilityOutcome& o) {
-  std::printf("3D op %s, C_s %.2f, V %.1f m/s, dx %.0f mm: max|u| / U_max = %.4f over %d steps\n",
+  std::printf("3D op %s, C_s %.2f, V %.1f m/s, dx %.0f mm, %s: max|u| / U_max = %.4f over %d steps\n",
               c.op == CollisionOperator::kBgk ? "BGK" : "regularized", c.cs, c.velocity_m_s,
-              c.dx_m * 1e3, o.worst, o.steps);
+              c.dx_m * 1e3, precision_name(c.precision), o.worst, o.steps);
 }
 
 class SlowPipeStability : public ::testing::TestWithParam<PipeStabilityCase> {};
@@ -110,6 +114,16 @@ INSTANTIATE_TEST_SUITE_P(
         PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 1.0, 1e-3},
         PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 2.0, 1e-3},
         PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 3.0, 1e-3}),
+    case_name);
+
+// The default operator at dx = 2 mm with float32 storage.
+constexpr PopulationPrecision kFloat32 = PopulationPrecision::kFloat32;
+INSTANTIATE_TEST_SUITE_P(
+    Float32Storage, SlowPipeStability,
+    ::testing::Values(
+        PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 1.0, kDx, kFloat32},
+        PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 2.0, kDx, kFloat32},
+        PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 3.0, kDx, kFloat32}),
     case_name);
 
 // The rest of the README's 3D table (operator x C_s x V), which only reports:

@@ -2,7 +2,8 @@
 // cell is updated from the previous lattice alone and the totals are reduced
 // per row, then over rows in order (pipe_fluid_solver.cpp). A perturbed,
 // forced flow with the LES on, 200 steps, on 1 and 2 threads: the populations
-// and the step totals must be equal bit for bit (EXPECT_EQ on doubles).
+// and the step totals must be equal bit for bit (EXPECT_EQ on doubles), under
+// float64 and under float32 storage.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -19,11 +20,12 @@ struct PipeRun {
   PipeStepTotals totals;
 };
 
-PipeRun run_with_threads(int threads) {
+PipeRun run_with_threads(int threads, PopulationPrecision precision) {
   omp_set_num_threads(threads);
   PipeLatticeParameters lattice;
   lattice.nx = 12;
   lattice.diameter = 11.4;
+  lattice.precision = precision;
   CollisionParameters collision;
   collision.smagorinsky_constant = 0.14;
   collision.tau0 = 0.51;
@@ -32,14 +34,14 @@ PipeRun run_with_threads(int threads) {
   solver.set_body_acceleration({1e-5, 0, 0});
   PipeRun run;
   for (int s = 0; s < 200; ++s) run.totals = solver.step();
-  run.populations = solver.current().raw();
+  run.populations = solver.stored_populations();
   return run;
 }
 
-TEST(PipeThreadCount, OneAndTwoThreadsAreBitIdentical) {
+void expect_one_and_two_threads_bit_identical(PopulationPrecision precision) {
   const int before = omp_get_max_threads();
-  const PipeRun one = run_with_threads(1);
-  const PipeRun two = run_with_threads(2);
+  const PipeRun one = run_with_threads(1, precision);
+  const PipeRun two = run_with_threads(2, precision);
   omp_set_num_threads(before);
   EXPECT_EQ(one.totals.mass, two.totals.mass);
   EXPECT_EQ(one.totals.momentum[0], two.totals.momentum[0]);
@@ -49,6 +51,14 @@ TEST(PipeThreadCount, OneAndTwoThreadsAreBitIdentical) {
   for (std::size_t i = 0; i < one.populations.size(); ++i)
     differing += one.populations[i] != two.populations[i];
   EXPECT_EQ(differing, 0u);
+}
+
+TEST(PipeThreadCount, OneAndTwoThreadsAreBitIdentical) {
+  expect_one_and_two_threads_bit_identical(PopulationPrecision::kFloat64);
+}
+
+TEST(PipeThreadCount, Float32StorageOneAndTwoThreadsAreBitIdentical) {
+  expect_one_and_two_threads_bit_identical(PopulationPrecision::kFloat32);
 }
 
 }  // namespace

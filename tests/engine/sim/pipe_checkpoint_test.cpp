@@ -2,12 +2,14 @@
 // way, restored into a fresh simulation and stepped on ends bit-identical to the
 // uninterrupted run (reference: that run; tolerance zero, EXPECT_EQ on
 // doubles), also when the checkpoint was written by 2 ranks and resumed on 1
-// or 3; a checkpoint of another scene or lattice, or a damaged one, is refused.
+// or 3, and under float32 storage; a checkpoint of another scene, lattice or
+// storage precision, or a damaged one, is refused.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <vector>
 
 #include "engine/sim/pipe_checkpoint.hpp"
@@ -20,9 +22,11 @@ namespace {
 constexpr int kSteps = 40;
 
 // 9 planes
-SimulationConfig small_pumped_pipe(lbm::WallModel model = lbm::WallModel::kNone) {
+SimulationConfig small_pumped_pipe(lbm::WallModel model = lbm::WallModel::kNone,
+                                   lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64) {
   SimulationConfig c = testing::small_pumped_pipe(0.009);
   c.fluid.wall_model = model;
+  c.fluid.precision = precision;
   return c;
 }
 
@@ -43,12 +47,13 @@ struct Outcome {
 };
 
 Outcome outcome(const PipeSimulation& s) {
-  return {s.fluid().current().unpadded(), s.last_bulk_velocity(), s.fluid().body_acceleration()[0]};
+  return {s.fluid().stored_populations(), s.last_bulk_velocity(), s.fluid().body_acceleration()[0]};
 }
 
-Outcome uninterrupted(lbm::WallModel model = lbm::WallModel::kNone) {
+Outcome uninterrupted(lbm::WallModel model = lbm::WallModel::kNone,
+                      lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64) {
   omp_set_num_threads(1);
-  PipeSimulation s(small_pumped_pipe(model));
+  PipeSimulation s(small_pumped_pipe(model, precision));
   for (int i = 0; i < kSteps; ++i) s.step();
   return outcome(s);
 }
@@ -64,14 +69,15 @@ void expect_same(const Outcome& a, const Outcome& b) {
 
 // Half the steps on `write_ranks` ranks, a checkpoint, the rest on one rank.
 Outcome resumed(int write_ranks, const std::string& path,
-              lbm::WallModel model = lbm::WallModel::kNone) {
+              lbm::WallModel model = lbm::WallModel::kNone,
+              lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64) {
   testing::run_on_thread_ring(write_ranks, [&](SlabCommunicator& comm) {
     omp_set_num_threads(1);
-    PipeSimulation s(small_pumped_pipe(model), comm);
+    PipeSimulation s(small_pumped_pipe(model, precision), comm);
     for (int i = 0; i < kSteps / 2; ++i) s.step();
     write_pipe_checkpoint(path, s, meta_of("scene-a"));
   });
-  PipeSimulation s(small_pumped_pipe(model));
+  PipeSimulation s(small_pumped_pipe(model, precision));
   const CheckpointMeta meta = restore_pipe_checkpoint(path, s, meta_of("scene-a"));
   EXPECT_EQ(meta.application, "app-state");
   EXPECT_EQ(meta.step_count, kSteps / 2);
@@ -104,6 +110,32 @@ TEST(PipeCheckpoint, WithTheWallModelResumeIsBitIdentical) {
   }
   PipeSimulation with_model(small_pumped_pipe(lbm::WallModel::kMixingLength));
   EXPECT_THROW(restore_pipe_checkpoint(path, with_model, meta_of("scene-a")), CheckpointError);
+  omp_set_num_threads(before);
+}
+
+// Under float32 storage the checkpoint holds the stored floats (widened
+// exactly), so the resumed run is the uninterrupted one bit for bit; a scene of
+// the other precision refuses it, and a float32 run refuses a float64 one.
+TEST(PipeCheckpoint, Float32StorageResumeIsBitIdenticalAndTheOtherPrecisionIsRefused) {
+  const int before = omp_get_max_threads();
+  const lbm::PopulationPrecision f32 = lbm::PopulationPrecision::kFloat32;
+  const Outcome full = uninterrupted(lbm::WallModel::kMixingLength, f32);
+  for (double v : full.populations) ASSERT_EQ(static_cast<double>(static_cast<float>(v)), v);
+  const std::string one = temp_path("f32_one.ck"), two = temp_path("f32_two.ck");
+  expect_same(full, resumed(1, one, lbm::WallModel::kMixingLength, f32));
+  expect_same(full, resumed(2, two, lbm::WallModel::kMixingLength, f32));
+  PipeSimulation float64_run(small_pumped_pipe(lbm::WallModel::kMixingLength));
+  try {
+    restore_pipe_checkpoint(one, float64_run, meta_of("scene-a"));
+    ADD_FAILURE() << "a float32 checkpoint was restored into a float64 run";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("stores float32 populations"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fluid.precision: float64"), std::string::npos) << e.what();
+  }
+  const std::string float64_path = temp_path("f64_for_f32.ck");
+  write_pipe_checkpoint(float64_path, float64_run, meta_of("scene-a"));
+  PipeSimulation float32_run(small_pumped_pipe(lbm::WallModel::kMixingLength, f32));
+  EXPECT_THROW(restore_pipe_checkpoint(float64_path, float32_run, meta_of("scene-a")), CheckpointError);
   omp_set_num_threads(before);
 }
 

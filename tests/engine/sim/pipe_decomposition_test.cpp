@@ -7,7 +7,8 @@
 // the ranks being threads of this process (thread_ring_communicator.hpp); a
 // perturbed flow with the LES and the bulk-velocity pump on, 60 steps; once
 // without and once with the near-wall model (whose radial-bin sums go through
-// the same plane-ordered reduction).
+// the same plane-ordered reduction), and once under float32 storage (the ghost
+// planes carry the stored floats, so a seam cell reads its neighbour's bits).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -31,10 +32,12 @@ struct PipeState {
   std::vector<double> wall_model_velocity;
 };
 
-PipeState run_on(int ranks, lbm::WallModel model = lbm::WallModel::kNone) {
+PipeState run_on(int ranks, lbm::WallModel model = lbm::WallModel::kNone,
+                 lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64) {
   PipeState state;
   SimulationConfig config = small_perturbed_pipe();
   config.fluid.wall_model = model;
+  config.fluid.precision = precision;
   testing::run_on_thread_ring(ranks, [&state, &config](SlabCommunicator& comm) {
     omp_set_num_threads(1);
     PipeSimulation simulation(config, comm);
@@ -43,10 +46,12 @@ PipeState run_on(int ranks, lbm::WallModel model = lbm::WallModel::kNone) {
     const lbm::PipeMacroscopic& fields = simulation.whole_macroscopic();
     const lbm::PipeFluidSolver& fluid = simulation.fluid();
     const std::size_t rows = std::size_t(fluid.n()) * fluid.n();
+    const std::vector<double> stored = fluid.stored_populations();
     std::vector<double> populations, direction;
     for (int i = 0; i < lbm::D3Q19::kQ; ++i) {
       gather_rows_to_first(comm, fluid.slab(), rows,
-                           {fluid.current().direction(i), fluid.cells()}, direction);
+                           std::span<const double>(stored).subspan(i * fluid.cells(), fluid.cells()),
+                           direction);
       populations.insert(populations.end(), direction.begin(), direction.end());
     }
     if (!comm.is_first()) return;
@@ -97,6 +102,17 @@ TEST(PipeDecomposition, WithTheWallModelTwoAndFourRanksAreBitIdenticalToOne) {
   EXPECT_NE(differing(one.populations, run_on(1).populations), 0u);
   expect_bit_identical(one, run_on(2, lbm::WallModel::kMixingLength));
   expect_bit_identical(one, run_on(4, lbm::WallModel::kMixingLength));
+  omp_set_num_threads(before);
+}
+
+TEST(PipeDecomposition, Float32StorageTwoAndFourRanksAreBitIdenticalToOne) {
+  const int before = omp_get_max_threads();
+  const lbm::PopulationPrecision f32 = lbm::PopulationPrecision::kFloat32;
+  const PipeState one = run_on(1, lbm::WallModel::kMixingLength, f32);
+  // Float32 storage must have acted: the stored values differ from float64's populations.
+  EXPECT_NE(differing(one.populations, run_on(1, lbm::WallModel::kMixingLength).populations), 0u);
+  expect_bit_identical(one, run_on(2, lbm::WallModel::kMixingLength, f32));
+  expect_bit_identical(one, run_on(4, lbm::WallModel::kMixingLength, f32));
   omp_set_num_threads(before);
 }
 
