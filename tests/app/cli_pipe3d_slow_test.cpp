@@ -27,8 +27,10 @@ using testing::write_temp_file;
 // byte for byte. Reference: the one-process run; tolerance zero. The .vti
 // files hold the fields as doubles, so equal files are equal fields; the
 // scene is perturbed and pumped, so that the bulk-velocity reduction and the
-// halo exchange both shape the result. `extra` adds settings (the precision).
-void expect_two_ranks_write_the_same_outputs(const std::string& name, const std::string& extra) {
+// halo exchange both shape the result. `extra` adds settings, and the summary
+// must name the storage `precision` they ask for.
+void expect_two_ranks_write_the_same_outputs(const std::string& name, const std::string& extra,
+                                             const std::string& precision) {
   const std::string scene = write_temp_file(name + ".yaml", kSmallPipe);
   const std::string one = scene + ".one", two = scene + ".two";
   const std::string settings = " --quiet --set initial_flow.perturbation=0.05 --set output.vtk=true "
@@ -43,6 +45,7 @@ void expect_two_ranks_write_the_same_outputs(const std::string& name, const std:
   const auto summary = nlohmann::json::parse(read_text(two + "/summary.json"));
   EXPECT_EQ(summary["lattice"]["ranks"], 2);
   EXPECT_EQ(summary["lattice"]["nx"], 10);
+  EXPECT_EQ(summary["scene"]["fluid"]["precision"], precision);
   for (const std::string file : {"flow.csv", "vtk/small-pipe3d_volume_000004.vti",
                                  "vtk/small-pipe3d_fluid_000004.vti"}) {
     const std::string a = read_text(one + "/" + file), b = read_text(two + "/" + file);
@@ -52,12 +55,13 @@ void expect_two_ranks_write_the_same_outputs(const std::string& name, const std:
 }
 
 TEST(CliPipe3d, MpirunTwoRanksWritesTheSameOutputs) {
-  expect_two_ranks_write_the_same_outputs("mpi_pipe3d", "");
+  expect_two_ranks_write_the_same_outputs("mpi_pipe3d", "", "float64");
 }
 
 // The same under float32 storage: the ghost planes carry the stored floats.
 TEST(CliPipe3d, MpirunTwoRanksWritesTheSameOutputsUnderFloat32Storage) {
-  expect_two_ranks_write_the_same_outputs("mpi_pipe3d_float32", " --set fluid.precision=float32");
+  expect_two_ranks_write_the_same_outputs("mpi_pipe3d_float32", " --set fluid.precision=float32",
+                                          "float32");
 }
 
 // A run on 2 ranks stopped by SIGINT leaves a checkpoint that one process

@@ -6,11 +6,13 @@
 // cell and step) may change the total: relative drift below 1e-10. Without the
 // correction the interpolated wall does change the mass, which the second test
 // shows (drift above 1e-10), so the first cannot pass by accident.
-// Under float32 storage the round-off is that of each stored f_i - w_i: 2^-24
-// of |f_i - w_i| <= ~3e-3 here, unbiased, ~1e-9 per cell and step, a random
-// walk of sqrt(steps / cells) ~ 5 times that on the relative total (6 x ~70
-// cells); the bound 1e-7 (one float32 epsilon, as 2D's) leaves margin for that
-// and still catches a systematic leak, as the uncorrected wall's shows.
+// Under float32 storage the round-off is that of each stored f_i - w_i: at
+// most 2^-25 of |f_i - w_i| <= ~5e-3 here, unbiased, so ~5e-10 per cell and
+// step over its 19 populations, a random walk of sqrt(steps / cells) ~ 5 times
+// that on the relative total (6 x ~70 cells): ~2e-9 (measured 1.1e-9; issue
+// 13's 1e-10 holds for float64 only). The bound 1e-7 (one float32 epsilon, as
+// 2D's) leaves margin for that and still catches a systematic leak: the
+// uncorrected wall's drift under float32 is 5.6e-4.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -5,7 +5,8 @@
 // rounding (2^-24 of each stored f_i - w_i, ~1e-3 here) acts like a small
 // steady force error over the viscous time, some 1e-6 of the profile, two
 // orders below the discretisation error (3.8e-4, 5.7e-4); so the float32
-// error must also stay within 1e-5 of the float64 one.
+// error must also stay within 1e-5 of the float64 one (measured: 9.7e-7
+// regularized, 9.3e-7 BGK).
 #include <gtest/gtest.h>
 
 #include <cmath>
