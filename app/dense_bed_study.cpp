@@ -13,6 +13,7 @@
 #include "app/csv_table.hpp"
 #include "app/json_file.hpp"
 #include "app/study_report.hpp"
+#include "engine/dem/contact_stiffness.hpp"
 #include "engine/diag/bed_load_laws.hpp"
 
 namespace pf::app {
@@ -29,6 +30,7 @@ constexpr double kDuration_s = 0.15;
 constexpr double kQuickDuration_s = 0.03;
 // Material of the scene (scenes/dense-bed.yaml), for the dimensionless numbers.
 constexpr double kParticleDensity = 2650, kFluidDensity = 1000, kGravity = 9.81;
+constexpr double kSlabThickness_m = 1e-3;
 // Random packings of spheres: 0.36 (close) to 0.40 (loose), the range a 3D bed would have.
 constexpr double kSpherePorosityLow = 0.36, kSpherePorosityHigh = 0.40;
 
@@ -53,10 +55,15 @@ CaseKey case_key(const BedCase& c, bool quick) {
   CaseKey k(c.mean_diameter_m(), c.velocity_m_s, kBedScene);
   k.name = fmt::format("bed_d{:g}-{:g}mm_v{:g}", 1e3 * c.min_diameter_m, 1e3 * c.max_diameter_m,
                        c.velocity_m_s);
+  const double stiffness_N_m =
+      dem::bed_contact_stiffness_N_m(kParticleDensity, kSlabThickness_m, c.velocity_m_s);
   k.scene_overrides = {
       fmt::format("name=dense-bed-d{:g}mm-v{:g}", 1e3 * c.mean_diameter_m(), c.velocity_m_s),
       fmt::format("initial_flow.velocity_m_s={:g}", c.velocity_m_s),
       fmt::format("drive.target_bulk_velocity_m_s={:g}", c.velocity_m_s),
+      // The scene's overlap criterion at this case's V (docs/method.md section 10).
+      fmt::format("contact.normal_stiffness_N_m={}", stiffness_N_m),
+      fmt::format("contact.tangential_stiffness_N_m={}", stiffness_N_m),
       fmt::format("particles.count={}", bead_count(c, quick)),
       fmt::format("particles.bed.min_diameter_m={:g}", c.min_diameter_m),
       fmt::format("particles.bed.max_diameter_m={:g}", c.max_diameter_m),
@@ -166,7 +173,11 @@ int dense_bed_study(StudyCases& cases) {
             : fmt::format("Base scene `{}` (0.5 m x 0.1 m pipe, dx = 1 mm, dt = 1e-5 s, pump at "
                           "bulk V, regularized BGK with LES and the mixing-length wall model), "
                           "{:g} s per case; beds of {} beads of 6-10 mm and as many of the other "
-                          "sizes as keep the same bed height (count x d^2 fixed). Rates and the "
+                          "sizes as keep the same bed height (count x d^2 fixed). Contact "
+                          "stiffness k_n = k_t by the scene's overlap criterion at each case's V "
+                          "(overlaps below 0.5% of d at an impact of 2 V, k = rho_p pi t (2 V)^2 "
+                          "/ (4 beta^2): 8.3e4 N/m at 0.5 m/s, 3.0e6 N/m at 3 m/s; docs/method.md "
+                          "section 10). Rates and the "
                           "Shields number are means over the second half of each run.",
                           kBedScene, kDuration_s, kSceneBeads);
   Report report(cases, "dense-bed", "Dense beds: transport against the Shields number", settings);

@@ -38,8 +38,18 @@ particles:
     max_diameter_m: 0.010
     seed: 1
 contact:
-  normal_stiffness_N_m: 2.0e7
-  tangential_stiffness_N_m: 2.0e7
+  # Chosen by the DEM's overlap criterion, not taken from the five-bead study (whose 2e7 N/m
+  # needs 80 substeps per fluid step for 6 mm beads): the softest k at which the deepest overlap
+  # stays below beta = 0.5% of a diameter at the fastest impact the scene can produce
+  # (docs/method.md section 10). A bead of diameter d (mass m = rho_p pi d^2 t / 4, slab
+  # t = 1 mm) striking the floor or a heavier bead head-on at v overlaps at most v sqrt(m / k),
+  # so k >= rho_p pi t v^2 / (4 beta^2), whatever d. The fastest water, the peak of the flow
+  # over the bed, is about 1.9 V, so v = 2 V = 3 m/s: k >= 7.49e5 N/m. The bed's weight
+  # (about 3e-3 N on a floor contact) overlaps it by about 1e-6 d (1.1e-5 d measured, in force
+  # chains). k_t = k_n as in the study. The 1/20-period substep rule then takes 16 substeps per
+  # fluid step. tests/app/dense_bed_stiffness_test.cpp checks the bound in a flowing bed.
+  normal_stiffness_N_m: 7.5e5
+  tangential_stiffness_N_m: 7.5e5
   friction: 0.8
   restitution: 0.6
   # Without rolling resistance a pile of frictional disks has rolling mechanisms
