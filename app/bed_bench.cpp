@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <array>
 #include <stdexcept>
 
 #include "app/scene_loader.hpp"
@@ -13,11 +14,31 @@ namespace pf::app {
 
 namespace {
 
-double cpu_seconds_per_step(sim::Simulation& simulation, long steps) {
+std::array<double, static_cast<int>(sim::Phase::kCount)> phase_seconds(const sim::Simulation& s) {
+  std::array<double, static_cast<int>(sim::Phase::kCount)> seconds{};
+  for (int p = 0; p < static_cast<int>(sim::Phase::kCount); ++p)
+    seconds[p] = s.timers().seconds(static_cast<sim::Phase>(p));
+  return seconds;
+}
+
+struct TimedSteps {
+  double cpu_s_per_step = 0;
+  // Each phase's time over the timed steps only: the constructor's and the first step's maps
+  // of every bead from scratch would otherwise count in the shares but not in the step time.
+  std::array<double, static_cast<int>(sim::Phase::kCount)> phase_s{};
+};
+
+TimedSteps time_steps(sim::Simulation& simulation, long steps) {
   simulation.step();  // the first step maps every bead from scratch
+  const auto phases_before = phase_seconds(simulation);
   const double start = perf::process_cpu_seconds();
   for (long s = 0; s < steps; ++s) simulation.step();
-  return (perf::process_cpu_seconds() - start) / static_cast<double>(steps);
+  TimedSteps timed;
+  timed.cpu_s_per_step = (perf::process_cpu_seconds() - start) / static_cast<double>(steps);
+  const auto phases_after = phase_seconds(simulation);
+  for (std::size_t p = 0; p < timed.phase_s.size(); ++p)
+    timed.phase_s[p] = phases_after[p] - phases_before[p];
+  return timed;
 }
 
 }  // namespace
@@ -37,21 +58,20 @@ nlohmann::json bench_bed(const std::string& scene_path, int beads, long steps) {
   const double placement_start = perf::process_cpu_seconds();
   sim::Simulation coupled(config);
   const double placement_s = perf::process_cpu_seconds() - placement_start;
-  const double coupled_s = cpu_seconds_per_step(coupled, steps);
+  const TimedSteps coupled_steps = time_steps(coupled, steps);
+  const double coupled_s = coupled_steps.cpu_s_per_step;
   nlohmann::json shares;
   double timed = 0;
+  for (double seconds : coupled_steps.phase_s) timed += seconds;
   for (int p = 0; p < static_cast<int>(sim::Phase::kCount); ++p)
-    timed += coupled.timers().seconds(static_cast<sim::Phase>(p));
-  for (int p = 0; p < static_cast<int>(sim::Phase::kCount); ++p)
-    shares[std::string(sim::kPhaseNames[p])] =
-        coupled.timers().seconds(static_cast<sim::Phase>(p)) / timed;
+    shares[std::string(sim::kPhaseNames[p])] = coupled_steps.phase_s[p] / timed;
 
   sim::SimulationConfig water = config;
   water.particles.count = 0;
   water.particles.bed.bed_height_m.reset();
   water.particles.bed.solid_fraction.reset();
   sim::Simulation fluid_only(water);
-  const double fluid_s = cpu_seconds_per_step(fluid_only, steps);
+  const double fluid_s = time_steps(fluid_only, steps).cpu_s_per_step;
 
   return {{"kernel", "dense_bed"},
           {"scene", scene.name},

@@ -112,15 +112,47 @@ struct RowSums {
   double mass = 0, mx = 0, my = 0, max_u2 = 0;
 };
 
+// The state a captured cell hands out, for every column of a row that has
+// captured cells: the fused loop stores it for the whole row with unit
+// stride (and stays one vectorised span), and the captured columns are
+// copied out after it (copy_captured). Splitting each row into its covered
+// and free runs instead, about 40 short runs per row in a dense bed, cost the
+// kernel its vectorisation.
+inline constexpr int kRowCaptureFields = kQ + 4;
+struct RowCapture {
+  double* streamed[kQ];  // streamed[i][x]
+  double* rho;
+  double* ux;
+  double* uy;
+  double* tau;
+};
+
+// The calling thread's capture for rows of nx columns: scratch that lives
+// with the thread, so that no solver state depends on the thread count.
+inline RowCapture row_capture(int nx) {
+  thread_local std::vector<double> storage;
+  storage.resize(static_cast<std::size_t>(kRowCaptureFields) * nx);
+  double* const scratch = storage.data();
+  RowCapture rc{};
+  for (int i = 0; i < kQ; ++i) rc.streamed[i] = scratch + static_cast<std::ptrdiff_t>(i) * nx;
+  rc.rho = scratch + static_cast<std::ptrdiff_t>(kQ) * nx;
+  rc.ux = rc.rho + nx;
+  rc.uy = rc.ux + nx;
+  rc.tau = rc.uy + nx;
+  return rc;
+}
+
+// Column x's captured state into slot `slot`; rs are the pointers the column
+// was collided through (row_sources or, at a seam column, cell_pointers).
 template <class Real>
-void record(CapturedCells& captured, std::size_t slot, const double (&streamed)[kQ],
-            const CollidedCell& c, const RowSources<Real>& rs, int x, const Real* collided_base) {
-  for (int i = 0; i < kQ; ++i) captured.streamed(i)[slot] = streamed[i];
+void copy_captured(CapturedCells& captured, std::size_t slot, const RowCapture& rc,
+                   const RowSources<Real>& rs, int x, const Real* collided_base) {
+  for (int i = 0; i < kQ; ++i) captured.streamed(i)[slot] = rc.streamed[i][x];
   for (int i = 0; i < kQ; ++i) captured.collided_at(i)[slot] = rs.dst[i] + x - collided_base;
-  captured.rho()[slot] = c.rho;
-  captured.ux()[slot] = c.ux;
-  captured.uy()[slot] = c.uy;
-  captured.tau()[slot] = c.tau;
+  captured.rho()[slot] = rc.rho[x];
+  captured.ux()[slot] = rc.ux[x];
+  captured.uy()[slot] = rc.uy[x];
+  captured.tau()[slot] = rc.tau[x];
 }
 
 // The LES's relaxation time of cells [x_begin, x_end) into tau[x - x_begin]
@@ -147,21 +179,19 @@ void les_relaxation_pass(const RowSources<Real> rs, int x_begin, int x_end, cons
 // sources, row_sources) or one seam cell (cell_pointers), by the same code so
 // that every cell's arithmetic is compiled alike. With kLes each cell relaxes
 // with its own (tau*, omega) from les_relaxation_pass, otherwise with the row's.
-// With kCapture the cells are captured slots first_slot, first_slot + 1, ...;
-// with kWallForce each cell adds its column's wall acceleration wall_ax[x].
+// With kCapture each column's state goes to the row's capture at x; with
+// kWallForce each cell adds its column's wall acceleration wall_ax[x].
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
 void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_tau, double row_omega,
                   const double* cell_tau, const double* cell_omega, const KernelInputs<Real>& k,
-                  const double* wall_ax, CapturedCells* captured, std::size_t first_slot,
-                  RowSums& sums) {
+                  const double* wall_ax, const RowCapture& capture, RowSums& sums) {
   double mass = 0, mx = 0, my = 0, max_u2 = 0;
 #pragma omp simd reduction(+ : mass, mx, my) reduction(max : max_u2)
   for (int x = x_begin; x < x_end; ++x) {
     double f[kQ];
     for (int i = 0; i < kQ; ++i) f[i] = load_population(rs.src[i][x], i);
-    double streamed[kQ];
     if constexpr (kCapture)
-      for (int i = 0; i < kQ; ++i) streamed[i] = f[i];
+      for (int i = 0; i < kQ; ++i) capture.streamed[i][x] = f[i];
     const double cell_ax = kWallForce ? k.accel_x + wall_ax[x] : k.accel_x;
     // Scalars, not a RowRelaxation copied per cell: GCC does not vectorize the copy.
     const double tau = kLes ? cell_tau[x - x_begin] : row_tau;
@@ -169,8 +199,12 @@ void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_
     const CollidedCell c = collide_cell<kOp, false, kForce || kWallForce>(
         f, RowRelaxation{tau, omega}, 0.0, cell_ax, k.accel_y);
     for (int i = 0; i < kQ; ++i) rs.dst[i][x] = store_population<Real>(f[i], i);
-    if constexpr (kCapture)
-      record(*captured, first_slot + (x - x_begin), streamed, c, rs, x, k.collided_base);
+    if constexpr (kCapture) {
+      capture.rho[x] = c.rho;
+      capture.ux[x] = c.ux;
+      capture.uy[x] = c.uy;
+      capture.tau[x] = c.tau;
+    }
     mass += c.rho;
     mx += c.rho * c.ux;
     my += c.rho * c.uy;
@@ -184,67 +218,63 @@ void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_
 
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
 void collide_interior(const RowSources<Real> rs, int x_begin, int x_end, const RowRelaxation& row,
-                      const KernelInputs<Real>& k, const double* wall_ax, CapturedCells* captured,
-                      std::size_t first_slot, RowSums& sums) {
+                      const KernelInputs<Real>& k, const double* wall_ax, const RowCapture& capture,
+                      RowSums& sums) {
   if constexpr (!kLes) {
     collide_span<Real, kOp, false, kForce, kWallForce, kCapture>(rs, x_begin, x_end, row.tau0, row.omega0,
-                                                           nullptr, nullptr, k, wall_ax, captured,
-                                                           first_slot, sums);
+                                                           nullptr, nullptr, k, wall_ax, capture, sums);
   } else {
     alignas(64) double tau[kLesChunk], omega[kLesChunk];
     for (int begin = x_begin; begin < x_end; begin += kLesChunk) {
       const int end = std::min(x_end, begin + kLesChunk);
       les_relaxation_pass<Real, kForce, kWallForce>(rs, begin, end, row, k, wall_ax, tau, omega);
       collide_span<Real, kOp, true, kForce, kWallForce, kCapture>(rs, begin, end, row.tau0, row.omega0,
-                                                            tau, omega, k,
-                                                            wall_ax, captured,
-                                                            first_slot + (begin - x_begin), sums);
+                                                            tau, omega, k, wall_ax, capture, sums);
     }
   }
-}
-
-// The slot of seam column x among this row's runs, or kNotCaptured.
-constexpr std::size_t kNotCaptured = static_cast<std::size_t>(-1);
-std::size_t seam_slot(std::span<const CapturedCells::Run> runs, int x) {
-  for (const CapturedCells::Run& r : runs)
-    if (r.x_begin <= x && x < r.x_end) return r.first_slot + (x - r.x_begin);
-  return kNotCaptured;
 }
 
 // One row: the two seam columns (which wrap periodically), then the
-// unit-stride interior, whose captured runs are collided with their state recorded.
+// unit-stride interior as one span. A row with captured cells stores every
+// column's state in its RowCapture on the way and hands out the captured ones.
+template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
+RowSums collide_row(const LatticePass<Real>& pass, const KernelInputs<Real>& k, const RowCapture& capture,
+                    int y, const double* wall_ax) {
+  const int nx = pass.in->nx();
+  const RowRelaxation& row = k.rows[y];
+  RowSums sums;
+  for (int x : {0, nx - 1}) {
+    collide_interior<Real, kOp, kLes, kForce, kWallForce, kCapture>(
+        cell_pointers(pass, k.boundary, x, y), x, x + 1, row, k, wall_ax, capture, sums);
+  }
+  collide_interior<Real, kOp, kLes, kForce, kWallForce, kCapture>(row_sources(pass, k.boundary, y), 1,
+                                                                 nx - 1, row, k, wall_ax, capture, sums);
+  return sums;
+}
+
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce>
 FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
                                    CapturedCells& captured, int y, const double* wall_ax) {
-  const int nx = pass.in->nx();
-  const RowSources<Real> rs = row_sources(pass, k.boundary, y);
-  const RowRelaxation& row = k.rows[y];
   const std::span<const CapturedCells::Run> runs = captured.row_runs(y);
   RowSums sums;
-  for (int x : {0, nx - 1}) {
-    const RowSources<Real> cs = cell_pointers(pass, k.boundary, x, y);
-    if (const std::size_t slot = runs.empty() ? kNotCaptured : seam_slot(runs, x);
-        slot != kNotCaptured) {
-      collide_interior<Real, kOp, kLes, kForce, kWallForce, true>(cs, x, x + 1, row, k, wall_ax,
-                                                            &captured, slot, sums);
-    } else {
-      collide_interior<Real, kOp, kLes, kForce, kWallForce, false>(cs, x, x + 1, row, k, wall_ax,
-                                                             nullptr, 0, sums);
+  if (runs.empty()) {
+    sums = collide_row<Real, kOp, kLes, kForce, kWallForce, false>(pass, k, RowCapture{}, y, wall_ax);
+  } else {
+    const int nx = pass.in->nx();
+    const RowCapture capture = row_capture(nx);
+    sums = collide_row<Real, kOp, kLes, kForce, kWallForce, true>(pass, k, capture, y, wall_ax);
+    const RowSources<Real> rs = row_sources(pass, k.boundary, y);
+    for (const CapturedCells::Run& r : runs) {
+      for (int x = r.x_begin; x < r.x_end; ++x) {
+        const std::size_t slot = r.first_slot + (x - r.x_begin);
+        if (x == 0 || x == nx - 1) {
+          copy_captured(captured, slot, capture, cell_pointers(pass, k.boundary, x, y), x, k.collided_base);
+        } else {
+          copy_captured(captured, slot, capture, rs, x, k.collided_base);
+        }
+      }
     }
   }
-  int x = 1;
-  for (const CapturedCells::Run& r : runs) {
-    const int begin = std::max(r.x_begin, 1), end = std::min(r.x_end, nx - 1);
-    if (begin >= end) continue;
-    collide_interior<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, begin, row, k, wall_ax, nullptr,
-                                                           0, sums);
-    collide_interior<Real, kOp, kLes, kForce, kWallForce, true>(rs, begin, end, row, k, wall_ax,
-                                                          &captured,
-                                                          r.first_slot + (begin - r.x_begin), sums);
-    x = end;
-  }
-  collide_interior<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, nx - 1, row, k, wall_ax, nullptr,
-                                                         0, sums);
   return {sums.mass, sums.mx, sums.my, sums.max_u2};
 }
 
