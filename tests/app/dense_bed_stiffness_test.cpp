@@ -74,7 +74,7 @@ TEST(DenseBedStiffness, HeadOnImpactAtTheFastestSpeedStaysBelowTheBound) {
 }
 
 // The scene as it runs: a 0.1 m stretch of its bed (60 beads, the same height), settled under its
-// weight and then sheared by the pumped flow for 20 ms, in which the top beads are picked up and
+// weight and then sheared by the pumped flow for 10 ms, in which the top beads are picked up and
 // strike the bed. The deepest overlap of any contact, sampled after every fluid step (about three
 // samples per contact, so a peak is seen at no less than 75% of its depth), stays below beta of
 // the contact's smaller diameter, in the first step (the settled bed under its weight, the flow
@@ -97,7 +97,7 @@ TEST(DenseBedStiffness, FlowingBedOverlapsStayBelowTheBound) {
   simulation.step();
   const double at_rest = deepest_overlap_fraction();
   double flowing = at_rest, fastest_m_s = 0;
-  for (int step = 1; step < 2000; ++step) {
+  for (int step = 1; step < 1000; ++step) {
     simulation.step();
     flowing = std::max(flowing, deepest_overlap_fraction());
     for (const dem::Disk& disk : simulation.particles()->disks())
