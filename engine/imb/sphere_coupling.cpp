@@ -56,7 +56,6 @@ void SphereCoupling::trace(const SolidSphere& sphere, int index, std::vector<Cov
       (periodic_cross_section_ && std::max(sy.last - sy.first, sz.last - sz.first) + 1 > n_))
     throw std::invalid_argument("SphereCoupling: a sphere must be smaller than the periodic box");
   const AxisSlab& slab = fluid_.slab();
-  const lbm::PipeLattice& lattice = fluid_.current();
   for (int k = sz.first; k <= sz.last; ++k) {
     const int kk = periodic_cross_section_ ? wrap(k, n_) : k;
     if (kk < 0 || kk >= n_) continue;
@@ -69,7 +68,7 @@ void SphereCoupling::trace(const SolidSphere& sphere, int index, std::vector<Cov
         if (local < 0 || local >= slab.planes) continue;
         const double fraction = sphere_cell_fraction(x - cx, j - cy, k - cz, r);
         if (fraction <= 0.0) continue;
-        covers.push_back({lattice.index(local, jj, kk), index, fraction,
+        covers.push_back({fluid_.index(local, jj, kk), index, fraction,
                           {x + 0.5 - cx, j + 0.5 - cy, k + 0.5 - cz}});
       }
     }
@@ -169,7 +168,6 @@ void SphereCoupling::collide(lbm::PipeFluidSolver& fluid, std::span<const SolidS
     throw std::invalid_argument("SphereCoupling::collide: not the spheres last mapped");
   const long count = static_cast<long>(cells_.size());
   exchange_.resize(count);
-  lbm::PipeLattice& lattice = fluid.current();
   const bool with_rotation = parameters_.solid_velocity == SolidVelocity::kWithRotation;
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < count; ++k) {
@@ -188,12 +186,10 @@ void SphereCoupling::collide(lbm::PipeFluidSolver& fluid, std::span<const SolidS
     }
     for (double& v : us) v /= covered;
     double collided[kQ3], streamed[kQ3];
-    for (int i = 0; i < kQ3; ++i) {
-      collided[i] = lattice.direction(i)[cells_[k]];
-      streamed[i] = streamed_[k * kQ3 + i];
-    }
+    fluid.cell_populations(cells_[k], collided);
+    std::copy_n(streamed_.begin() + k * kQ3, kQ3, streamed);
     exchange_[k] = blend_solid_term<L>(collided, streamed, rho_[k], u_[k], us, weight);
-    for (int i = 0; i < kQ3; ++i) lattice.direction(i)[cells_[k]] = collided[i];
+    fluid.set_cell_populations(cells_[k], collided);
   }
   captured_ = false;
   // The spheres take the opposite of what the fluid gained, shared by their
@@ -203,7 +199,7 @@ void SphereCoupling::collide(lbm::PipeFluidSolver& fluid, std::span<const SolidS
   const int width = static_cast<int>(kLoadWidth * sphere_count);
   loads.assign(sphere_count, SphereLoad{});
   if (width > 0) {
-    const int planes = lattice.nx();
+    const int planes = fluid.nx();
     std::vector<double> per_plane(std::size_t(planes) * width, 0.0);
     for (long k = 0; k < count; ++k) {
       double covered = 0;

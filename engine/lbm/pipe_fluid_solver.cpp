@@ -735,6 +735,23 @@ void PipeFluidSolver::streamed_populations(std::size_t cell, double (&f)[kQ3]) c
              populations_);
 }
 
+void PipeFluidSolver::cell_populations(std::size_t cell, double (&f)[kQ3]) const {
+  std::visit(
+      [&](const auto& pop) {
+        for (int i = 0; i < kQ3; ++i) f[i] = widened(pop.current.direction(i)[cell], i);
+      },
+      populations_);
+}
+
+void PipeFluidSolver::set_cell_populations(std::size_t cell, const double (&f)[kQ3]) {
+  std::visit(
+      [&](auto& pop) {
+        using Real = std::remove_reference_t<decltype(*pop.current.direction(0))>;
+        for (int i = 0; i < kQ3; ++i) pop.current.direction(i)[cell] = store_population<Real, L>(f[i], i);
+      },
+      populations_);
+}
+
 const PipeLattice& PipeFluidSolver::current() const {
   if (const auto* pop = std::get_if<Populations<double>>(&populations_)) return pop->current;
   throw std::logic_error("PipeFluidSolver::current(): the lattice stores float32 (fluid.precision)");

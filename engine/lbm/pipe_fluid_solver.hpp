@@ -134,8 +134,15 @@ class PipeFluidSolver {
   // step() for the cells its spheres cover.
   void streamed_populations(std::size_t cell, double (&f)[D3Q19::kQ]) const;
 
-  // The float64 lattice itself, for readers and writers of single
-  // populations (the 3D IMB); under float32 storage these throw.
+  // Cell `cell`'s current populations as the arithmetic sees them (float32
+  // storage widened back to f_i, exactly), and their replacement, rounded
+  // once to the storage type: the 3D IMB's read and write of the cells its
+  // spheres cover. After writing, call exchange_halo().
+  void cell_populations(std::size_t cell, double (&f)[D3Q19::kQ]) const;
+  void set_cell_populations(std::size_t cell, const double (&f)[D3Q19::kQ]);
+
+  // The float64 lattice itself, for tests that read or write it directly;
+  // under float32 storage these throw.
   const PipeLattice& current() const;
   PipeLattice& current();
   // This rank's current populations exactly as stored, direction by direction

@@ -71,11 +71,6 @@ std::vector<std::string> validate_spheres(const SimulationConfig& config) {
     problems.push_back("geometry pipe3d is periodic along the axis: expected pipe.ends: periodic");
   if (p.layout == ParticleLayout::kBed)
     problems.push_back("particles.layout: bed is 2D only; in pipe3d use bed_row or list");
-  // The spheres' coupling (engine/imb/sphere_coupling.cpp) reads and writes
-  // single float64 populations.
-  if (config.fluid.precision != lbm::PopulationPrecision::kFloat64)
-    problems.push_back("fluid.precision: float32 in pipe3d is for water only: spheres need "
-                       "float64 (expected fluid.precision: float64, or no particles)");
   if (const auto message = row_too_long(config)) problems.push_back(*message);
   if (!problems.empty()) return problems;
   const std::vector<dem::Sphere> spheres = initial_spheres(config);

@@ -87,8 +87,8 @@ TEST(CliPipe3d, CheckRefusesALatticeThatDoesNotFitInMemory) {
 }
 
 // Float32 storage halves the populations' bytes: 10^3 cells x (38 x 4 + 4 x 8) bytes. A
-// water-only run takes it; a scene with spheres is refused with the key named.
-TEST(CliPipe3d, TakesFloat32StorageForWaterOnly) {
+// water-only run takes it, and so does a scene with spheres.
+TEST(CliPipe3d, TakesFloat32Storage) {
   const std::string scene = write_temp_file("float32_pipe3d.yaml", kSmallPipe);
   const auto check = run_pipeflow("check " + scene + " --set fluid.precision=float32");
   ASSERT_EQ(check.exit_code, 0) << check.output;
@@ -98,11 +98,8 @@ TEST(CliPipe3d, TakesFloat32StorageForWaterOnly) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(nlohmann::json::parse(read_text(out + "/summary.json"))["status"], "completed");
   const std::string spheres = write_temp_file("float32_spheres_pipe3d.yaml", testing::kSmallPipeWithSpheres);
-  const auto refused = run_pipeflow("check " + spheres + " --set fluid.precision=float32");
-  EXPECT_EQ(refused.exit_code, 2) << refused.output;
-  EXPECT_NE(refused.output.find("fluid.precision: float32 in pipe3d is for water only"),
-            std::string::npos)
-      << refused.output;
+  const auto with_spheres = run_pipeflow("check " + spheres + " --set fluid.precision=float32");
+  EXPECT_EQ(with_spheres.exit_code, 0) << with_spheres.output;
 }
 
 TEST(CliPipe3d, TakesTheWallModel) {

@@ -106,5 +106,41 @@ TEST(PipeFloat32Storage, TheFloat64LatticeAccessorRefusesFloat32) {
   EXPECT_EQ(f64.current().unpadded(), f64.stored_populations());
 }
 
+// The single-cell accessors of the 3D IMB: a cell reads as its stored values
+// widened (f_i = stored + w_i under float32, the stored value under float64),
+// and a write rounds once: written back unchanged, every stored bit stays;
+// written as f_i + delta, the float32 cell holds float(f_i + delta - w_i).
+// Reference: the storage rule itself; tolerance zero.
+TEST(PipeFloat32Storage, CellAccessorsWidenAndRoundOnce) {
+  for (const PopulationPrecision precision : {PopulationPrecision::kFloat64, PopulationPrecision::kFloat32}) {
+    SCOPED_TRACE(precision_name(precision));
+    PipeFluidSolver solver = perturbed_pipe(precision);
+    solver.step();
+    const std::vector<double> stored = solver.stored_populations();
+    const std::size_t cells = solver.cells();
+    const std::size_t cell = solver.index(3, 5, 5);
+    double f[D3Q19::kQ];
+    solver.cell_populations(cell, f);
+    for (int i = 0; i < D3Q19::kQ; ++i) {
+      const double expected = precision == PopulationPrecision::kFloat32
+                                  ? stored[i * cells + cell] + D3Q19::kWeight[i]
+                                  : stored[i * cells + cell];
+      EXPECT_EQ(f[i], expected) << i;
+    }
+    solver.set_cell_populations(cell, f);
+    EXPECT_EQ(differing(solver.stored_populations(), stored), 0u);
+    constexpr double kDelta = 1e-5;
+    for (double& v : f) v += kDelta;
+    solver.set_cell_populations(cell, f);
+    const std::vector<double> changed = solver.stored_populations();
+    for (int i = 0; i < D3Q19::kQ; ++i) {
+      const double expected = precision == PopulationPrecision::kFloat32
+                                  ? static_cast<double>(static_cast<float>(f[i] - D3Q19::kWeight[i]))
+                                  : f[i];
+      EXPECT_EQ(changed[i * cells + cell], expected) << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pf::lbm

@@ -179,13 +179,17 @@ struct SphereOutcome {
   double bead_top = 0;  // the fluid's u_x at the sphere's top (sample())
 };
 
-SphereOutcome pumped_run(SlabCommunicator& comm) {
-  PipeSimulation s(sphere_pipe(0.02), comm);
+SphereOutcome pumped_run(SlabCommunicator& comm,
+                         lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64) {
+  SimulationConfig c = sphere_pipe(0.02);
+  c.fluid.precision = precision;
+  PipeSimulation s(c, comm);
+  const Eigen::Vector3d start = s.spheres()->spheres()[0].position_m;
   for (int k = 0; k < 30; ++k) s.step();
   SphereOutcome out;
   const dem::Sphere& sphere = s.spheres()->spheres()[0];
   for (int a = 0; a < 3; ++a)
-    out.state.insert(out.state.end(), {sphere.position_m[a], sphere.velocity_m_s[a],
+    out.state.insert(out.state.end(), {sphere.position_m[a] - start[a], sphere.velocity_m_s[a],
                                        sphere.omega_rad_s[a], s.last_loads()[0].force[a],
                                        s.last_loads()[0].torque[a]});
   out.bulk = s.last_bulk_velocity();
@@ -200,21 +204,57 @@ void expect_same(const SphereOutcome& a, const SphereOutcome& b) {
   EXPECT_EQ(a.bead_top, b.bead_top);
 }
 
-// Reference: the one-rank, one-thread run; tolerance zero.
+// Reference: the one-rank, one-thread run; tolerance zero. Under either storage precision.
 TEST(PipeSpheres, SameBitsOnOneAndTwoRanksAndThreads) {
   const int before = omp_get_max_threads();
-  omp_set_num_threads(1);
-  const SphereOutcome one = pumped_run(single_rank());
-  omp_set_num_threads(2);
-  expect_same(one, pumped_run(single_rank()));
-  SphereOutcome two_ranks;
-  testing::run_on_thread_ring(2, [&](SlabCommunicator& comm) {
+  for (const lbm::PopulationPrecision precision :
+       {lbm::PopulationPrecision::kFloat64, lbm::PopulationPrecision::kFloat32}) {
+    SCOPED_TRACE(lbm::precision_name(precision));
     omp_set_num_threads(1);
-    const SphereOutcome o = pumped_run(comm);
-    if (comm.is_first()) two_ranks = o;
-  });
-  expect_same(one, two_ranks);
+    const SphereOutcome one = pumped_run(single_rank(), precision);
+    omp_set_num_threads(2);
+    expect_same(one, pumped_run(single_rank(), precision));
+    SphereOutcome two_ranks;
+    testing::run_on_thread_ring(2, [&](SlabCommunicator& comm) {
+      omp_set_num_threads(1);
+      const SphereOutcome o = pumped_run(comm, precision);
+      if (comm.is_first()) two_ranks = o;
+    });
+    expect_same(one, two_ranks);
+  }
   omp_set_num_threads(before);
+}
+
+// Float32 storage (f_i - w_i in single precision, float64 arithmetic) under
+// the spheres' coupling, which reads each covered cell widened and writes its
+// blend rounded once. Reference: the float64 run. Tolerance, derived: at
+// u = 0.02 (lattice) every |f_i - w_i| is below 1e-2, so one rounding changes
+// a population by at most 2^-24 * 1e-2 = 6e-10, and 30 steps by at most
+// 2e-8, a relative 2e-6 of the populations' deviations that carry the drag
+// and the flow; 1e-5 of each quantity's own size is 5 times that bound
+// (measured on the EPYC: at most 6e-8, the force). A
+// coupling that mixed the stored f_i - w_i with f_i, or lost the rounding's
+// shift, is off by the weights (order 0.1), O(1) of every load.
+TEST(PipeSpheres, Float32StorageMovesTheSphereAsFloat64Does) {
+  const SphereOutcome f64 = pumped_run(single_rank());
+  const SphereOutcome f32 = pumped_run(single_rank(), lbm::PopulationPrecision::kFloat32);
+  ASSERT_EQ(f64.state.size(), f32.state.size());
+  const char* names[] = {"displacement", "velocity", "omega", "force", "torque"};
+  bool any_bit_differs = false;
+  for (std::size_t q = 0; q < 5; ++q) {
+    double size = 0, difference = 0;
+    for (int a = 0; a < 3; ++a) {
+      size = std::max(size, std::abs(f64.state[5 * a + q]));
+      difference = std::max(difference, std::abs(f32.state[5 * a + q] - f64.state[5 * a + q]));
+      any_bit_differs = any_bit_differs || f32.state[5 * a + q] != f64.state[5 * a + q];
+    }
+    std::printf("float32 - float64, %s: %.3g of %.3g\n", names[q], difference, size);
+    EXPECT_GT(size, 0.0) << names[q];
+    EXPECT_LE(difference, 1e-5 * size) << names[q];
+  }
+  EXPECT_NEAR(f32.bulk, f64.bulk, 1e-5 * std::abs(f64.bulk));
+  EXPECT_NEAR(f32.bead_top, f64.bead_top, 1e-5 * std::abs(f64.bead_top));
+  EXPECT_TRUE(any_bit_differs) << "the float32 run stored float64";
 }
 
 }  // namespace
