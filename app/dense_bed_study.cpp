@@ -12,6 +12,7 @@
 
 #include "app/csv_table.hpp"
 #include "app/json_file.hpp"
+#include "app/scene_loader.hpp"
 #include "app/study_report.hpp"
 #include "engine/dem/contact_stiffness.hpp"
 #include "engine/diag/bed_load_laws.hpp"
@@ -28,9 +29,6 @@ constexpr int kSceneBeads = 300;
 constexpr double kSceneMeanDiameter_m = 0.008;
 constexpr double kDuration_s = 0.15;
 constexpr double kQuickDuration_s = 0.03;
-// Material of the scene (scenes/dense-bed.yaml), for the dimensionless numbers.
-constexpr double kParticleDensity = 2650, kFluidDensity = 1000, kGravity = 9.81;
-constexpr double kSlabThickness_m = 1e-3;
 // Random packings of spheres: 0.36 (close) to 0.40 (loose), the range a 3D bed would have.
 constexpr double kSpherePorosityLow = 0.36, kSpherePorosityHigh = 0.40;
 
@@ -51,12 +49,24 @@ int bead_count(const BedCase& c, bool quick) {
   return quick ? std::max(10, count / 10) : count;
 }
 
-CaseKey case_key(const BedCase& c, bool quick) {
+// What the contact stiffness of a case depends on besides its V, from the base scene.
+struct BedMaterial {
+  double particle_density_kg_m3;
+  double slab_thickness_m;
+};
+
+BedMaterial scene_material() {
+  const sim::SimulationConfig base = load_scene(kBedScene).simulation;
+  return {base.particles.density_kg_m3, base.lattice.thickness_m};
+}
+
+CaseKey case_key(const BedCase& c, bool quick, const BedMaterial& material) {
   CaseKey k(c.mean_diameter_m(), c.velocity_m_s, kBedScene);
   k.name = fmt::format("bed_d{:g}-{:g}mm_v{:g}", 1e3 * c.min_diameter_m, 1e3 * c.max_diameter_m,
                        c.velocity_m_s);
   const double stiffness_N_m =
-      dem::bed_contact_stiffness_N_m(kParticleDensity, kSlabThickness_m, c.velocity_m_s);
+      dem::bed_contact_stiffness_N_m(material.particle_density_kg_m3, material.slab_thickness_m,
+                                     c.velocity_m_s);
   k.scene_overrides = {
       fmt::format("name=dense-bed-d{:g}mm-v{:g}", 1e3 * c.mean_diameter_m(), c.velocity_m_s),
       fmt::format("initial_flow.velocity_m_s={:g}", c.velocity_m_s),
@@ -82,6 +92,8 @@ struct BedResult {
   double friction = 0;  // the contacts' Coulomb mu, the floor's too
   double hydrodynamic_radius_ratio = 1;
   double dx_m = 1e-3;
+  // The case's own material (its summary's scene), for the Einstein number.
+  double particle_density_kg_m3 = 0, fluid_density_kg_m3 = 0, gravity_m_s2 = 0;
   double shields = 0, transport_m2_s = 0, transport_kg_s = 0, saltating_fraction = 0;
   double porosity = 0, bed_shear_Pa = 0, mean_vx_m_s = 0;
   // Mean bead v_x per layer over the second half of the run: layer mid-height (m) -> v_x.
@@ -107,6 +119,10 @@ BedResult read_bed_result(const StudyCases& cases, const CaseKey& key) {
   r.friction = s["scene"]["contact"].value("friction", 0.0);
   r.hydrodynamic_radius_ratio = s["scene"]["coupling"].value("hydrodynamic_radius_ratio", 1.0);
   r.dx_m = s["scene"]["lattice"].value("dx_m", 1e-3);
+  r.particle_density_kg_m3 = s["scene"]["particles"].value("density_kg_m3", 0.0);
+  r.fluid_density_kg_m3 = s["scene"]["fluid"].value("density_kg_m3", 0.0);
+  if (const nlohmann::json& g = s["scene"]["gravity_m_s2"]; g.is_array() && g.size() == 2)
+    r.gravity_m_s2 = std::hypot(g[0].get<double>(), g[1].get<double>());
   const nlohmann::json& m = bed["second_half_means"];
   r.shields = m.value("shields_number", 0.0);
   r.transport_m2_s = m.value("transport_m2_s", 0.0);
@@ -145,8 +161,8 @@ double sliding_shields(const BedResult& r) {
 }
 
 double einstein(const BedResult& r) {
-  return diag::einstein_number(r.transport_m2_s, kParticleDensity, kFluidDensity, kGravity,
-                               r.median_diameter_m);
+  return diag::einstein_number(r.transport_m2_s, r.particle_density_kg_m3, r.fluid_density_kg_m3,
+                               r.gravity_m_s2, r.median_diameter_m);
 }
 
 // Kozeny-Carman: permeability proportional to eps^3 / (1 - eps)^2 at the same grain size.
@@ -164,7 +180,8 @@ std::string label(const BedCase& c) {
 int dense_bed_study(StudyCases& cases) {
   const bool quick = cases.settings().quick;
   std::vector<CaseKey> keys;
-  for (const BedCase& c : kCases) keys.push_back(case_key(c, quick));
+  const BedMaterial material = scene_material();
+  for (const BedCase& c : kCases) keys.push_back(case_key(c, quick, material));
   const int code = cases.ensure(keys);
 
   const std::string settings =
