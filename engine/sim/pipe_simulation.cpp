@@ -189,6 +189,7 @@ void PipeSimulation::step() {
   }
   check_fluid(totals);
   last_bulk_velocity_ = totals.momentum[0] / totals.mass;
+  last_max_speed_ = std::sqrt(totals.max_speed2);
   if (wall_model_) {
     ScopedPhase timed(timers_, Phase::kFluid);
     const auto mass = fluid_.bin_mass();

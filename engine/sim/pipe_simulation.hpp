@@ -89,6 +89,8 @@ class PipeSimulation {
   const lbm::BodyForceDrive& drive() const { return drive_; }
   const PhaseTimers& timers() const { return timers_; }
   double last_bulk_velocity() const { return last_bulk_velocity_; }
+  // The largest fluid speed of the last step (lattice units), as the blow-up check saw it.
+  double last_max_speed() const { return last_max_speed_; }
   // fluid.wall_model: mixing_length (pipe_wall_model.hpp); null with none.
   const lbm::PipeMixingLengthModel* wall_model() const { return wall_model_.get(); }
 
@@ -141,6 +143,7 @@ class PipeSimulation {
   lbm::PipeMacroscopic macroscopic_, whole_;
   long macroscopic_step_ = -1, whole_step_ = -1;
   double last_bulk_velocity_ = 0;
+  double last_max_speed_ = 0;
   long step_count_ = 0;
   PhaseTimers timers_;
   std::optional<dem::SphereSystem> spheres_;
