@@ -24,18 +24,11 @@ CellBox<3> BodyRegion<Sphere>::box(const PipeDomain& domain) {
 
 namespace {
 
-// Separation of b from a, minimum image in x when periodic.
-template <class Body, int Dim>
-Eigen::Matrix<double, Dim, 1> separation(const Body& a, const Body& b, const CellBox<Dim>& box) {
-  Eigen::Matrix<double, Dim, 1> d = b.position_m - a.position_m;
-  if (box.periodic_x) d.x() = minimum_image(d.x(), box.upper.x());
-  return d;
-}
-
 template <class Body, int Dim>
 bool within_reach(const Body& a, const Body& b, const CellBox<Dim>& box, double skin_m) {
   const double reach_m = a.radius_m + b.radius_m + skin_m;
-  return separation(a, b, box).squaredNorm() < reach_m * reach_m;
+  return separation(a.position_m, b.position_m, box.periodic_x, box.upper.x()).squaredNorm() <
+         reach_m * reach_m;
 }
 
 int clamp_index(double coordinate_m, double cell_m, int cells) {

@@ -25,21 +25,31 @@ double dashpot_onset_weight(double overlap_m, double overlap_rate_m_s, double dt
 
 }  // namespace
 
-double contact_normal_force_N(const ContactCoefficients& law, double effective_mass_kg,
+double contact_damping_N_s_m(const ContactCoefficients& law, double effective_mass_kg) {
+  return normal_damping_N_s_m(law.damping_ratio, effective_mass_kg,
+                              law.parameters.normal_stiffness_N_m);
+}
+
+double contact_normal_force_N(const ContactCoefficients& law, double normal_damping_N_s_m,
                               double overlap_m, double overlap_rate_m_s, double dt_s,
                               bool new_contact) {
-  const ContactParameters& p = law.parameters;
-  const double c_n =
-      normal_damping_N_s_m(law.damping_ratio, effective_mass_kg, p.normal_stiffness_N_m);
   return normal_force_N(
-      p.normal_stiffness_N_m,
-      c_n * dashpot_onset_weight(overlap_m, overlap_rate_m_s, dt_s, new_contact), overlap_m,
-      overlap_rate_m_s);
+      law.parameters.normal_stiffness_N_m,
+      normal_damping_N_s_m * dashpot_onset_weight(overlap_m, overlap_rate_m_s, dt_s, new_contact),
+      overlap_m, overlap_rate_m_s);
 }
 
 ContactOutcome evaluate_contact(const ContactCoefficients& law, const ContactBody& first,
                                 const ContactBody& second, const ContactGeometry& geometry,
                                 const ContactSprings& previous, double dt_s, bool new_contact) {
+  return evaluate_contact(law, contact_damping_N_s_m(law, geometry.effective_mass_kg), first,
+                          second, geometry, previous, dt_s, new_contact);
+}
+
+ContactOutcome evaluate_contact(const ContactCoefficients& law, double normal_damping_N_s_m,
+                                const ContactBody& first, const ContactBody& second,
+                                const ContactGeometry& geometry, const ContactSprings& previous,
+                                double dt_s, bool new_contact) {
   const ContactParameters& p = law.parameters;
   const Eigen::Vector2d& n = geometry.normal;
   const Eigen::Vector2d t(-n.y(), n.x());
@@ -52,9 +62,8 @@ ContactOutcome evaluate_contact(const ContactCoefficients& law, const ContactBod
   const double tangential_velocity_m_s = relative_velocity.dot(t);
 
   ContactOutcome outcome;
-  outcome.normal_force_N = contact_normal_force_N(law, geometry.effective_mass_kg,
-                                                  geometry.overlap_m, overlap_rate_m_s, dt_s,
-                                                  new_contact);
+  outcome.normal_force_N = contact_normal_force_N(law, normal_damping_N_s_m, geometry.overlap_m,
+                                                  overlap_rate_m_s, dt_s, new_contact);
 
   const TangentialSpring tangential = tangential_spring_force(
       p.tangential_stiffness_N_m, p.friction,

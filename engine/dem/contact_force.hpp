@@ -15,10 +15,13 @@ struct ContactCoefficients {
 };
 ContactCoefficients make_contact_coefficients(const ContactParameters& parameters);
 
-// The spring-dashpot normal force of one contact (disk or sphere): c_n from the calibrated
-// zeta and m_eff; a new contact's dashpot weighted for the part of the substep it was in
-// contact (contact_force.cpp).
-double contact_normal_force_N(const ContactCoefficients& law, double effective_mass_kg,
+// c_n = 2 zeta sqrt(m_eff k_n) of a contact from the calibrated zeta: fixed for a pair, so the
+// force loop computes it once per neighbour-list build (PairConstants).
+double contact_damping_N_s_m(const ContactCoefficients& law, double effective_mass_kg);
+
+// The spring-dashpot normal force of one contact (disk or sphere) with that c_n; a new
+// contact's dashpot weighted for the part of the substep it was in contact (contact_force.cpp).
+double contact_normal_force_N(const ContactCoefficients& law, double normal_damping_N_s_m,
                               double overlap_m, double overlap_rate_m_s, double dt_s,
                               bool new_contact);
 
@@ -63,5 +66,10 @@ ContactOutcome evaluate_contact(const ContactCoefficients& law, const ContactBod
                                 const ContactBody& second, const ContactGeometry& geometry,
                                 const ContactSprings& previous, double dt_s,
                                 bool new_contact = false);
+// The same with c_n given (contact_damping_N_s_m of geometry.effective_mass_kg).
+ContactOutcome evaluate_contact(const ContactCoefficients& law, double normal_damping_N_s_m,
+                                const ContactBody& first, const ContactBody& second,
+                                const ContactGeometry& geometry, const ContactSprings& previous,
+                                double dt_s, bool new_contact);
 
 }  // namespace pf::dem

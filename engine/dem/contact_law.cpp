@@ -82,62 +82,6 @@ double damping_ratio(const ContactParameters& parameters) {
   return no_attraction_damping_ratio(parameters.restitution);
 }
 
-double normal_damping_N_s_m(double damping_ratio, double effective_mass_kg,
-                            double normal_stiffness_N_m) {
-  return 2.0 * damping_ratio * std::sqrt(effective_mass_kg * normal_stiffness_N_m);
-}
-
-double normal_force_N(double normal_stiffness_N_m, double normal_damping_N_s_m, double overlap_m,
-                      double overlap_rate_m_s) {
-  return std::max(0.0, normal_stiffness_N_m * overlap_m + normal_damping_N_s_m * overlap_rate_m_s);
-}
-
-TangentialSpring tangential_spring_force(double tangential_stiffness_N_m, double friction,
-                                         double spring_m, double normal_force_N) {
-  TangentialSpring result;
-  const double trial_N = -tangential_stiffness_N_m * spring_m;
-  const double limit_N = friction * std::abs(normal_force_N);
-  if (std::abs(trial_N) <= limit_N) {
-    result.force_N = trial_N;
-    result.spring_m = spring_m;
-    return result;
-  }
-  result.sliding = true;
-  result.force_N = std::copysign(limit_N, trial_N);
-  result.spring_m = -result.force_N / tangential_stiffness_N_m;
-  return result;
-}
-
-double rolling_stiffness_N_m_rad(const ContactParameters& parameters, double effective_radius_m) {
-  const double lever_m = parameters.rolling_friction * effective_radius_m;
-  return 2.25 * parameters.normal_stiffness_N_m * lever_m * lever_m;
-}
-
-RollingTorque rolling_resistance_torque(const ContactParameters& parameters,
-                                        double effective_radius_m, double normal_force_N,
-                                        double relative_omega_rad_s,
-                                        double previous_spring_torque_N_m, double dt_s) {
-  RollingTorque result;
-  const double limit_N_m = parameters.rolling_friction * effective_radius_m * normal_force_N;
-  switch (parameters.rolling_model) {
-    case RollingResistanceModel::none:
-      return result;
-    case RollingResistanceModel::constant_torque:
-      if (relative_omega_rad_s != 0.0) {
-        result.torque_N_m = -std::copysign(limit_N_m, relative_omega_rad_s);
-      }
-      return result;
-    case RollingResistanceModel::elastic_plastic: {
-      const double k_r = rolling_stiffness_N_m_rad(parameters, effective_radius_m);
-      const double trial_N_m = previous_spring_torque_N_m - k_r * relative_omega_rad_s * dt_s;
-      result.spring_torque_N_m = std::clamp(trial_N_m, -limit_N_m, limit_N_m);
-      result.torque_N_m = result.spring_torque_N_m;
-      return result;
-    }
-  }
-  return result;
-}
-
 namespace {
 
 // v scaled down to length `limit` when longer; the flag says whether it was.
@@ -156,8 +100,8 @@ TangentialSpringVector tangential_spring_force(double tangential_stiffness_N_m, 
   TangentialSpringVector result;
   result.force_N = -tangential_stiffness_N_m * spring_m;
   result.sliding = cap_length(result.force_N, friction * std::abs(normal_force_N));
-  result.spring_m = result.sliding ? Eigen::Vector3d(-result.force_N / tangential_stiffness_N_m)
-                                   : spring_m;
+  result.spring_m =
+      result.sliding ? Eigen::Vector3d(-result.force_N / tangential_stiffness_N_m) : spring_m;
   return result;
 }
 

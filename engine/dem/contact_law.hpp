@@ -4,9 +4,13 @@
 // attraction). Tangential: incremental spring on the relative tangential displacement at the
 // contact point, capped by Coulomb friction. Rolling resistance: optional constant or
 // elastic-plastic (EPSD) torque. After LAMMPS GRANULAR (gran_normal_hooke_force, ...).
+// The scalar (disk) laws are defined here, inline: the force loop calls them for every
+// contact of every substep.
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -67,13 +71,17 @@ double no_attraction_damping_ratio(double restitution);
 double damping_ratio(const ContactParameters& parameters);
 
 // c_n = 2 zeta sqrt(m_eff k_n), N s/m.
-double normal_damping_N_s_m(double damping_ratio, double effective_mass_kg,
-                            double normal_stiffness_N_m);
+inline double normal_damping_N_s_m(double damping_ratio, double effective_mass_kg,
+                                   double normal_stiffness_N_m) {
+  return 2.0 * damping_ratio * std::sqrt(effective_mass_kg * normal_stiffness_N_m);
+}
 
 // F_n = k_n delta + c_n delta_dot clamped at zero (N, positive = repulsive).
 // delta: overlap (m, > 0 in contact); delta_dot: its rate (m/s, > 0 approaching).
-double normal_force_N(double normal_stiffness_N_m, double normal_damping_N_s_m, double overlap_m,
-                      double overlap_rate_m_s);
+inline double normal_force_N(double normal_stiffness_N_m, double normal_damping_N_s_m,
+                             double overlap_m, double overlap_rate_m_s) {
+  return std::max(0.0, normal_stiffness_N_m * overlap_m + normal_damping_N_s_m * overlap_rate_m_s);
+}
 
 struct TangentialSpring {
   double force_N = 0.0;   // along the contact tangent, on the body whose displacement is xi
@@ -83,8 +91,21 @@ struct TangentialSpring {
 
 // F_t = -k_t xi, capped at |F_t| <= mu F_n. When capped the stored spring is rescaled so that
 // |k_t xi| = mu F_n (sliding), the usual history-spring treatment (Cundall & Strack 1979).
-TangentialSpring tangential_spring_force(double tangential_stiffness_N_m, double friction,
-                                         double spring_m, double normal_force_N);
+inline TangentialSpring tangential_spring_force(double tangential_stiffness_N_m, double friction,
+                                                double spring_m, double normal_force_N) {
+  TangentialSpring result;
+  const double trial_N = -tangential_stiffness_N_m * spring_m;
+  const double limit_N = friction * std::abs(normal_force_N);
+  if (std::abs(trial_N) <= limit_N) {
+    result.force_N = trial_N;
+    result.spring_m = spring_m;
+    return result;
+  }
+  result.sliding = true;
+  result.force_N = std::copysign(limit_N, trial_N);
+  result.spring_m = -result.force_N / tangential_stiffness_N_m;
+  return result;
+}
 
 struct RollingTorque {
   double torque_N_m = 0.0;         // on the first body (the second gets the opposite)
@@ -92,14 +113,38 @@ struct RollingTorque {
 };
 
 // EPSD rolling stiffness k_r = 2.25 k_n mu_r^2 R_eff^2 (N m / rad).
-double rolling_stiffness_N_m_rad(const ContactParameters& parameters, double effective_radius_m);
+inline double rolling_stiffness_N_m_rad(const ContactParameters& parameters,
+                                        double effective_radius_m) {
+  const double lever_m = parameters.rolling_friction * effective_radius_m;
+  return 2.25 * parameters.normal_stiffness_N_m * lever_m * lever_m;
+}
 
 // Rolling-resistance torque for a relative rolling rate omega_rel = omega_first - omega_second
 // (rad/s) over a step dt (s); previous_spring_torque_N_m is the stored EPSD state.
-RollingTorque rolling_resistance_torque(const ContactParameters& parameters,
-                                        double effective_radius_m, double normal_force_N,
-                                        double relative_omega_rad_s,
-                                        double previous_spring_torque_N_m, double dt_s);
+inline RollingTorque rolling_resistance_torque(const ContactParameters& parameters,
+                                               double effective_radius_m, double normal_force_N,
+                                               double relative_omega_rad_s,
+                                               double previous_spring_torque_N_m, double dt_s) {
+  RollingTorque result;
+  const double limit_N_m = parameters.rolling_friction * effective_radius_m * normal_force_N;
+  switch (parameters.rolling_model) {
+    case RollingResistanceModel::none:
+      return result;
+    case RollingResistanceModel::constant_torque:
+      if (relative_omega_rad_s != 0.0) {
+        result.torque_N_m = -std::copysign(limit_N_m, relative_omega_rad_s);
+      }
+      return result;
+    case RollingResistanceModel::elastic_plastic: {
+      const double k_r = rolling_stiffness_N_m_rad(parameters, effective_radius_m);
+      const double trial_N_m = previous_spring_torque_N_m - k_r * relative_omega_rad_s * dt_s;
+      result.spring_torque_N_m = std::clamp(trial_N_m, -limit_N_m, limit_N_m);
+      result.torque_N_m = result.spring_torque_N_m;
+      return result;
+    }
+  }
+  return result;
+}
 
 // The same laws for spheres, whose springs are vectors in the contact's tangent plane: the
 // Coulomb cap |F_t| <= mu F_n and the EPSD cap |M_r| <= mu_r R_eff F_n act on the lengths,

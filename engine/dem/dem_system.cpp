@@ -7,7 +7,6 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
-#include <tuple>
 #include <utility>
 
 #include "engine/dem/dem_validation.hpp"
@@ -28,6 +27,12 @@ double contact_period_s(const DemParameters& parameters, std::span<const Disk> d
   return contact_half_period_s(lightest_effective_mass_kg(disks), stiffest_N_m);
 }
 
+// Contact, hydrodynamic and submerged weight (m - rho_f V) g, in the order the kicks sum them.
+Eigen::Vector2d total_force_N(const Disk& disk, double submerged_mass_kg,
+                              const Eigen::Vector2d& gravity_m_s2) {
+  return disk.contact_force_N + disk.hydro_force_N + submerged_mass_kg * gravity_m_s2;
+}
+
 ContactBody body_of(const Disk& disk, const Eigen::Vector2d& dashpot_velocity_m_s) {
   return ContactBody{disk.velocity_m_s, disk.omega_rad_s, disk.radius_m, dashpot_velocity_m_s};
 }
@@ -41,7 +46,11 @@ DemSystem::DemSystem(DemParameters parameters, std::vector<Disk> disks, bool eva
     : parameters_(std::move(parameters)),
       law_(make_contact_coefficients(parameters_.contact)),
       disks_(std::move(disks)),
+      wall_damping_N_s_m_(wall_damping_N_s_m<Disk>(disks_, law_)),
       contact_period_s_(contact_period_s(parameters_, disks_)) {
+  for (const Disk& disk : disks_) {
+    submerged_mass_kg_.push_back(disk.mass_kg - parameters_.fluid_density_kg_m3 * disk.volume_m3());
+  }
   if (evaluate_forces) {
     for (const Disk& disk : disks_) predicted_velocity_m_s_.push_back(disk.velocity_m_s);
     evaluate_contact_forces(0.0);
@@ -75,36 +84,47 @@ void DemSystem::step(double dt_s) {
   const double half_dt_s = 0.5 * dt_s;
   kick(half_dt_s);
   const Domain& domain = parameters_.domain;
-  for (Disk& disk : disks_) {
+  const Eigen::Vector2d& gravity_m_s2 = parameters_.gravity_m_s2;
+  predicted_velocity_m_s_.resize(disks_.size());
+  // Drift, and the dashpot velocities. The spring increments use the half-step velocities
+  // (v_half dt is exactly this step's displacement); the dashpot uses v_{n+1} predicted with
+  // the old forces, v_half + dt/2 a_n: with v_half alone it lags by dt/2, a first-order error
+  // in the restitution (-2.1% for e = 0.3 at the default step; -0.6% with the prediction,
+  // and second order).
+  for (std::size_t i = 0; i < disks_.size(); ++i) {
+    Disk& disk = disks_[i];
     disk.position_m += dt_s * disk.velocity_m_s;
     disk.angle_rad += dt_s * disk.omega_rad_s;
     if (domain.periodic_x) disk.position_m.x() = wrap_x(disk.position_m.x(), domain.length_m);
-  }
-  // Forces at the new positions. The spring increments use the half-step velocities (v_half dt
-  // is exactly this step's displacement); the dashpot uses v_{n+1} predicted with the old
-  // forces, v_half + dt/2 a_n: with v_half alone it lags by dt/2, a first-order error in the
-  // restitution (-2.1% for e = 0.3 at the default step; -0.6% with the prediction, and
-  // second order).
-  predicted_velocity_m_s_.resize(disks_.size());
-  for (std::size_t i = 0; i < disks_.size(); ++i) {
-    const Disk& disk = disks_[i];
     predicted_velocity_m_s_[i] =
         disk.velocity_m_s +
-        (half_dt_s / disk.mass_kg) *
-            (disk.contact_force_N + disk.hydro_force_N + submerged_weight_N(disk));
+        velocity_gain_s_kg_[i] * total_force_N(disk, submerged_mass_kg_[i], gravity_m_s2);
   }
+  // Forces at the new positions, then the second half kick.
   evaluate_contact_forces(dt_s);
   kick(half_dt_s);
   time_s_ += dt_s;
 }
 
+void DemSystem::set_kick_gains(double half_dt_s) {
+  if (half_dt_s == gains_half_dt_s_ && velocity_gain_s_kg_.size() == disks_.size()) return;
+  velocity_gain_s_kg_.clear();
+  spin_gain_s_kg_m2_.clear();
+  for (const Disk& disk : disks_) {
+    velocity_gain_s_kg_.push_back(half_dt_s / disk.mass_kg);
+    spin_gain_s_kg_m2_.push_back(half_dt_s / disk.inertia_kg_m2);
+  }
+  gains_half_dt_s_ = half_dt_s;
+}
+
 void DemSystem::kick(double half_dt_s) {
-  for (Disk& disk : disks_) {
-    const Eigen::Vector2d force_N =
-        disk.contact_force_N + disk.hydro_force_N + submerged_weight_N(disk);
-    disk.velocity_m_s += (half_dt_s / disk.mass_kg) * force_N;
-    disk.omega_rad_s +=
-        (half_dt_s / disk.inertia_kg_m2) * (disk.contact_torque_N_m + disk.hydro_torque_N_m);
+  set_kick_gains(half_dt_s);
+  const Eigen::Vector2d& gravity_m_s2 = parameters_.gravity_m_s2;
+  for (std::size_t i = 0; i < disks_.size(); ++i) {
+    Disk& disk = disks_[i];
+    disk.velocity_m_s +=
+        velocity_gain_s_kg_[i] * total_force_N(disk, submerged_mass_kg_[i], gravity_m_s2);
+    disk.omega_rad_s += spin_gain_s_kg_m2_[i] * (disk.contact_torque_N_m + disk.hydro_torque_N_m);
   }
 }
 
@@ -126,6 +146,15 @@ void DemSystem::clear_hydrodynamic_loads() {
   }
 }
 
+namespace {
+
+ContactSprings springs_of(const ContactHistoryEntry* entry) {
+  return entry ? ContactSprings{entry->tangential_spring_m, entry->rolling_spring_torque_N_m}
+               : ContactSprings{};
+}
+
+}  // namespace
+
 void DemSystem::evaluate_contact_forces(double dt_s) {
   for (Disk& disk : disks_) {
     disk.contact_force_N.setZero();
@@ -134,96 +163,105 @@ void DemSystem::evaluate_contact_forces(double dt_s) {
   contacts_.clear();
   next_history_.clear();
   wall_history_.clear();
+  evaluate_disk_contacts(dt_s);
+  evaluate_wall_contacts(dt_s);
+  // Both lists are sorted when ids grow with the index (the placements' numbering): merged in
+  // O(C); otherwise sorted. Either way the stored order depends only on the keys.
+  merge_by_key(next_history_, wall_history_, merged_history_);
+  history_.exchange(merged_history_);
+}
 
-  const auto springs_of = [](const ContactHistoryEntry* entry) {
-    return entry ? ContactSprings{entry->tangential_spring_m, entry->rolling_spring_torque_N_m}
-                 : ContactSprings{};
-  };
-  // Both loops meet their keys in increasing order when ids grow with the index: each
-  // searches the history from where its last key was.
-  std::size_t pair_cursor = 0, wall_cursor = 0;
-  const auto record = [this](const ContactKey& key, int first, int second,
-                             const ContactGeometry& geometry, const ContactOutcome& outcome,
-                             std::vector<ContactHistoryEntry>& history) {
-    history.push_back(
-        {key, outcome.springs.tangential_spring_m, outcome.springs.rolling_spring_torque_N_m});
-    contacts_.push_back({key, first, second, geometry.normal, geometry.overlap_m,
-                         outcome.normal_force_N, outcome.tangential_force_N, outcome.springs,
-                         outcome.sliding});
-  };
-
-  // Disk-disk contacts, in sorted index order (deterministic accumulation).
+// Disk-disk contacts, in sorted index order (deterministic accumulation). Both loops meet
+// their keys in increasing order when ids grow with the index: each searches the history
+// from where its last key was.
+void DemSystem::evaluate_disk_contacts(double dt_s) {
   const Domain& domain = parameters_.domain;
-  for (const IndexPair& pair : neighbours_.pairs(disks_, domain)) {
-    Disk& a = disks_[pair.first];
-    Disk& b = disks_[pair.second];
-    Eigen::Vector2d d = b.position_m - a.position_m;
-    if (domain.periodic_x) d.x() = minimum_image(d.x(), domain.length_m);
+  const std::vector<IndexPair>& pairs = neighbours_.pairs(disks_, domain);
+  if (neighbours_.builds() != pair_constants_build_) {
+    list_pair_constants<Disk>(disks_, pairs, law_, pair_constants_);
+    pair_constants_build_ = neighbours_.builds();
+  }
+  std::size_t cursor = 0;
+  for (const PairConstants& pair : pair_constants_) {
+    Disk& first = disks_[pair.first_index];
+    Disk& second = disks_[pair.second_index];
+    const Eigen::Vector2d d =
+        separation(first.position_m, second.position_m, domain.periodic_x, domain.length_m);
     // The list also holds pairs within its skin: those are left without a square root.
-    const double contact_m = a.radius_m + b.radius_m;
+    const double contact_m = pair.contact_distance_m;
     if (!(d.squaredNorm() < contact_m * contact_m)) continue;
     const double distance_m = d.norm();
     ContactGeometry geometry;
     geometry.overlap_m = contact_m - distance_m;
     if (!(geometry.overlap_m > 0.0) || distance_m == 0.0) continue;
     geometry.normal = d / distance_m;
-    geometry.effective_mass_kg = a.mass_kg * b.mass_kg / (a.mass_kg + b.mass_kg);
-    geometry.effective_radius_m = a.radius_m * b.radius_m / (a.radius_m + b.radius_m);
-    const ContactKey key = disk_pair_key(a.id, b.id);
-    const bool a_first = a.id <= b.id;  // the spring is the displacement of the larger id
-    Disk& first = a_first ? a : b;
-    Disk& second = a_first ? b : a;
-    const int first_index = a_first ? pair.first : pair.second;
-    const int second_index = a_first ? pair.second : pair.first;
-    if (!a_first) geometry.normal = -geometry.normal;
-    const ContactHistoryEntry* entry = history_.find(key, pair_cursor);
-    const ContactOutcome outcome =
-        evaluate_contact(law_, body_of(first, predicted_velocity_m_s_[first_index]),
-                         body_of(second, predicted_velocity_m_s_[second_index]), geometry,
-                         springs_of(entry), dt_s, entry == nullptr);
+    geometry.effective_mass_kg = pair.effective_mass_kg;
+    geometry.effective_radius_m = pair.effective_radius_m;
+    const ContactHistoryEntry* entry = history_.find(pair.key, cursor);
+    const ContactOutcome outcome = evaluate_contact(
+        law_, pair.normal_damping_N_s_m, body_of(first, predicted_velocity_m_s_[pair.first_index]),
+        body_of(second, predicted_velocity_m_s_[pair.second_index]), geometry, springs_of(entry),
+        dt_s, entry == nullptr);
     first.contact_force_N -= outcome.force_on_second_N;
     second.contact_force_N += outcome.force_on_second_N;
     first.contact_torque_N_m += outcome.torque_on_first_N_m;
     second.contact_torque_N_m += outcome.torque_on_second_N_m;
-    record(key, first_index, second_index, geometry, outcome, next_history_);
+    record_contact(pair.key, pair.first_index, pair.second_index, geometry, outcome, next_history_);
   }
+}
 
-  // Disk-wall contacts: the wall is the second body, at rest, normal pointing into it. The end
-  // walls of a closed box use the same law as the pipe walls.
+// Disk-wall contacts: the wall is the second body, at rest, normal pointing into it. The end
+// walls of a closed box use the same law as the pipe walls.
+void DemSystem::evaluate_wall_contacts(double dt_s) {
+  struct Wall {
+    int id;
+    double normal_x, normal_y;  // signed zeros as -UnitX() and -UnitY() have them
+  };
+  // In increasing wall id, so that the wall history stays sorted.
+  static constexpr Wall kWalls[] = {{kRightWallId, 1.0, 0.0},
+                                    {kLeftWallId, -1.0, -0.0},
+                                    {kTopWallId, 0.0, 1.0},
+                                    {kBottomWallId, -0.0, -1.0}};
+  const Domain& domain = parameters_.domain;
+  const bool closed = !domain.periodic_x;
+  std::size_t cursor = 0;
   const int count = static_cast<int>(disks_.size());
   for (int i = 0; i < count; ++i) {
     Disk& disk = disks_[i];
     const Eigen::Vector2d& x = disk.position_m;
-    const bool closed = !domain.periodic_x;
-    // In increasing wall id, so that the wall history stays sorted.
-    const std::tuple<int, double, Eigen::Vector2d> walls[] = {
-        {kRightWallId, closed ? disk.radius_m - (domain.length_m - x.x()) : 0.0,
-         Eigen::Vector2d::UnitX()},
-        {kLeftWallId, closed ? disk.radius_m - x.x() : 0.0, -Eigen::Vector2d::UnitX()},
-        {kTopWallId, disk.radius_m - (domain.height_m - x.y()), Eigen::Vector2d::UnitY()},
-        {kBottomWallId, disk.radius_m - x.y(), -Eigen::Vector2d::UnitY()}};
-    for (const auto& [wall_id, overlap_m, normal] : walls) {
-      if (!(overlap_m > 0.0)) continue;
+    const double overlaps_m[] = {closed ? disk.radius_m - (domain.length_m - x.x()) : 0.0,
+                                 closed ? disk.radius_m - x.x() : 0.0,
+                                 disk.radius_m - (domain.height_m - x.y()), disk.radius_m - x.y()};
+    // Most disks touch no wall.
+    if (!(overlaps_m[0] > 0.0 || overlaps_m[1] > 0.0 || overlaps_m[2] > 0.0 || overlaps_m[3] > 0.0))
+      continue;
+    for (int w = 0; w < 4; ++w) {
+      if (!(overlaps_m[w] > 0.0)) continue;
       ContactGeometry geometry;
-      geometry.normal = normal;
-      geometry.overlap_m = overlap_m;
+      geometry.normal = {kWalls[w].normal_x, kWalls[w].normal_y};
+      geometry.overlap_m = overlaps_m[w];
       geometry.effective_mass_kg = disk.mass_kg;
       geometry.effective_radius_m = disk.radius_m;
-      const ContactKey key{disk.id, wall_id};
-      const ContactHistoryEntry* entry = history_.find(key, wall_cursor);
+      const ContactKey key{disk.id, kWalls[w].id};
+      const ContactHistoryEntry* entry = history_.find(key, cursor);
       const ContactOutcome outcome =
-          evaluate_contact(law_, body_of(disk, predicted_velocity_m_s_[i]), ContactBody{}, geometry,
-                           springs_of(entry), dt_s, entry == nullptr);
+          evaluate_contact(law_, wall_damping_N_s_m_[i], body_of(disk, predicted_velocity_m_s_[i]),
+                           ContactBody{}, geometry, springs_of(entry), dt_s, entry == nullptr);
       disk.contact_force_N -= outcome.force_on_second_N;
       disk.contact_torque_N_m += outcome.torque_on_first_N_m;
-      record(key, i, -1, geometry, outcome, wall_history_);
+      record_contact(key, i, -1, geometry, outcome, wall_history_);
     }
   }
+}
 
-  // Both lists are sorted when ids grow with the index (the placements' numbering): merged in
-  // O(C); otherwise sorted. Either way the stored order depends only on the keys.
-  merge_by_key(next_history_, wall_history_, merged_history_);
-  history_.exchange(merged_history_);
+void DemSystem::record_contact(const ContactKey& key, int first, int second,
+                               const ContactGeometry& geometry, const ContactOutcome& outcome,
+                               std::vector<ContactHistoryEntry>& history) {
+  history.push_back(
+      {key, outcome.springs.tangential_spring_m, outcome.springs.rolling_spring_torque_N_m});
+  contacts_.push_back({key, first, second, geometry.normal, geometry.overlap_m,
+                       outcome.normal_force_N, outcome.tangential_force_N, outcome.springs,
+                       outcome.sliding});
 }
 
 }  // namespace pf::dem

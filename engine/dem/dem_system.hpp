@@ -13,6 +13,7 @@
 #include "engine/dem/disk.hpp"
 #include "engine/dem/domain.hpp"
 #include "engine/dem/neighbour_list.hpp"
+#include "engine/dem/pair_constants.hpp"
 
 namespace pf::dem {
 
@@ -83,7 +84,12 @@ class DemSystem {
  private:
   DemSystem(DemParameters parameters, std::vector<Disk> disks, bool evaluate_forces);
   void evaluate_contact_forces(double dt_s);
+  void evaluate_disk_contacts(double dt_s);
+  void evaluate_wall_contacts(double dt_s);
+  void record_contact(const ContactKey& key, int first, int second, const ContactGeometry& geometry,
+                      const ContactOutcome& outcome, std::vector<ContactHistoryEntry>& history);
   void kick(double half_dt_s);
+  void set_kick_gains(double half_dt_s);
 
   DemParameters parameters_;
   ContactCoefficients law_;
@@ -95,6 +101,15 @@ class DemSystem {
   std::vector<ContactHistoryEntry> wall_history_;
   std::vector<ContactHistoryEntry> merged_history_;  // storage reused every substep
   NeighbourList neighbours_;
+  std::vector<PairConstants> pair_constants_;  // of neighbours_'s pairs, as of build
+  long pair_constants_build_ = -1;
+  // Per disk, fixed with the disks and the parameters: c_n against a wall, the submerged
+  // mass m - rho_f V, and half_dt / m and half_dt / I for the substep length last used.
+  std::vector<double> wall_damping_N_s_m_;
+  std::vector<double> submerged_mass_kg_;
+  std::vector<double> velocity_gain_s_kg_;
+  std::vector<double> spin_gain_s_kg_m2_;
+  double gains_half_dt_s_ = 0.0;
   double contact_period_s_ = 0.0;
   double time_s_ = 0.0;
 };

@@ -12,8 +12,8 @@ bool BasicNeighbourList<Body>::needs_build(std::span<const Body> bodies,
   if (built_at_m_.size() != bodies.size()) return true;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
-    Position moved = bodies[i].position_m - built_at_m_[i];
-    if (region.periodic_x) moved.x() = minimum_image(moved.x(), region.length_m);
+    const Position moved =
+        separation(built_at_m_[i], bodies[i].position_m, region.periodic_x, region.length_m);
     if (!(moved.squaredNorm() <= limit2)) return true;  // also NaN
   }
   return false;

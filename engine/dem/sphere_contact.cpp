@@ -31,6 +31,14 @@ SphereContactOutcome evaluate_sphere_contact(const ContactCoefficients& law,
                                              const SphereContactGeometry& geometry,
                                              const SphereContactSprings& previous, double dt_s,
                                              bool new_contact) {
+  return evaluate_sphere_contact(law, contact_damping_N_s_m(law, geometry.effective_mass_kg), first,
+                                 second, geometry, previous, dt_s, new_contact);
+}
+
+SphereContactOutcome evaluate_sphere_contact(
+    const ContactCoefficients& law, double normal_damping_N_s_m, const SphereContactBody& first,
+    const SphereContactBody& second, const SphereContactGeometry& geometry,
+    const SphereContactSprings& previous, double dt_s, bool new_contact) {
   const ContactParameters& p = law.parameters;
   const Eigen::Vector3d& n = geometry.normal;
 
@@ -41,8 +49,8 @@ SphereContactOutcome evaluate_sphere_contact(const ContactCoefficients& law,
       -(second.dashpot_velocity_m_s - first.dashpot_velocity_m_s).dot(n);
 
   SphereContactOutcome outcome;
-  outcome.normal_force_N = contact_normal_force_N(
-      law, geometry.effective_mass_kg, geometry.overlap_m, overlap_rate_m_s, dt_s, new_contact);
+  outcome.normal_force_N = contact_normal_force_N(law, normal_damping_N_s_m, geometry.overlap_m,
+                                                  overlap_rate_m_s, dt_s, new_contact);
 
   const Eigen::Vector3d spring_m = rotate_into_tangent_plane(previous.tangential_spring_m, n) +
                                    dt_s * tangential_part(relative_velocity, n);

@@ -60,5 +60,10 @@ SphereContactOutcome evaluate_sphere_contact(const ContactCoefficients& law,
                                              const SphereContactGeometry& geometry,
                                              const SphereContactSprings& previous, double dt_s,
                                              bool new_contact = false);
+// The same with c_n given (contact_damping_N_s_m of geometry.effective_mass_kg).
+SphereContactOutcome evaluate_sphere_contact(
+    const ContactCoefficients& law, double normal_damping_N_s_m, const SphereContactBody& first,
+    const SphereContactBody& second, const SphereContactGeometry& geometry,
+    const SphereContactSprings& previous, double dt_s, bool new_contact);
 
 }  // namespace pf::dem

@@ -55,6 +55,7 @@ SphereSystem::SphereSystem(SphereDemParameters parameters, std::vector<Sphere> s
     : parameters_(std::move(parameters)),
       law_(make_contact_coefficients(parameters_.contact)),
       spheres_(std::move(spheres)),
+      wall_damping_N_s_m_(wall_damping_N_s_m<Sphere>(spheres_, law_)),
       contact_period_s_(contact_period_s(parameters_, spheres_)) {
   if (evaluate_forces) {
     for (const Sphere& sphere : spheres_) predicted_velocity_m_s_.push_back(sphere.velocity_m_s);
@@ -142,33 +143,34 @@ void SphereSystem::find_sphere_contacts(double dt_s) {
   pair_records_.clear();
   std::size_t cursor = 0;
   const PipeDomain& domain = parameters_.domain;
-  for (const IndexPair& pair : neighbours_.pairs(spheres_, domain)) {
-    // The first body is the one with the smaller id, so that the geometry and the spring's
-    // orientation depend on the ids alone, not on the order the spheres are stored in.
-    const bool in_order = spheres_[pair.first].id <= spheres_[pair.second].id;
-    const int first_index = in_order ? pair.first : pair.second;
-    const int second_index = in_order ? pair.second : pair.first;
+  const std::vector<IndexPair>& pairs = neighbours_.pairs(spheres_, domain);
+  if (neighbours_.builds() != pair_constants_build_) {
+    list_pair_constants<Sphere>(spheres_, pairs, law_, pair_constants_);
+    pair_constants_build_ = neighbours_.builds();
+  }
+  for (const PairConstants& pair : pair_constants_) {
+    const int first_index = pair.first_index;
+    const int second_index = pair.second_index;
     const Sphere& first = spheres_[first_index];
     const Sphere& second = spheres_[second_index];
-    Eigen::Vector3d d = second.position_m - first.position_m;
-    if (domain.periodic_x) d.x() = minimum_image(d.x(), domain.length_m);
+    const Eigen::Vector3d d =
+        separation(first.position_m, second.position_m, domain.periodic_x, domain.length_m);
     // The list also holds pairs within its skin: those are left without a square root.
-    const double contact_m = first.radius_m + second.radius_m;
+    const double contact_m = pair.contact_distance_m;
     if (!(d.squaredNorm() < contact_m * contact_m)) continue;
     const double distance_m = d.norm();
     SphereContactGeometry geometry;
     geometry.overlap_m = contact_m - distance_m;
     if (!(geometry.overlap_m > 0.0) || distance_m == 0.0) continue;
     geometry.normal = d / distance_m;
-    geometry.effective_mass_kg = first.mass_kg * second.mass_kg / (first.mass_kg + second.mass_kg);
-    geometry.effective_radius_m =
-        first.radius_m * second.radius_m / (first.radius_m + second.radius_m);
-    const ContactKey key = disk_pair_key(first.id, second.id);
+    geometry.effective_mass_kg = pair.effective_mass_kg;
+    geometry.effective_radius_m = pair.effective_radius_m;
+    const ContactKey& key = pair.key;
     const SphereContactHistoryEntry* entry = history_.find(key, cursor);
-    const SphereContactOutcome outcome =
-        evaluate_sphere_contact(law_, body_of(first, predicted_velocity_m_s_[first_index]),
-                                body_of(second, predicted_velocity_m_s_[second_index]), geometry,
-                                springs_of(entry), dt_s, entry == nullptr);
+    const SphereContactOutcome outcome = evaluate_sphere_contact(
+        law_, pair.normal_damping_N_s_m, body_of(first, predicted_velocity_m_s_[first_index]),
+        body_of(second, predicted_velocity_m_s_[second_index]), geometry, springs_of(entry), dt_s,
+        entry == nullptr);
     pair_records_.push_back({key, first_index, second_index, geometry, outcome});
   }
 }
@@ -193,8 +195,8 @@ void SphereSystem::find_wall_contacts(double dt_s) {
       const ContactKey key{sphere.id, wall_id};
       const SphereContactHistoryEntry* entry = history_.find(key, cursor);
       const SphereContactOutcome outcome = evaluate_sphere_contact(
-          law_, body_of(sphere, predicted_velocity_m_s_[i]), SphereContactBody{}, geometry,
-          springs_of(entry), dt_s, entry == nullptr);
+          law_, wall_damping_N_s_m_[i], body_of(sphere, predicted_velocity_m_s_[i]),
+          SphereContactBody{}, geometry, springs_of(entry), dt_s, entry == nullptr);
       wall_records_.push_back({key, i, -1, geometry, outcome});
     };
     // In increasing wall id, so that the records stay sorted: planes, ends, the pipe.

@@ -13,6 +13,7 @@
 #include "engine/dem/contact_history.hpp"
 #include "engine/dem/contact_law.hpp"
 #include "engine/dem/neighbour_list.hpp"
+#include "engine/dem/pair_constants.hpp"
 #include "engine/dem/pipe_domain.hpp"
 #include "engine/dem/sphere.hpp"
 #include "engine/dem/sphere_contact.hpp"
@@ -98,6 +99,9 @@ class SphereSystem {
   std::vector<SphereContactRecord> wall_records_;
   std::vector<SphereContactHistoryEntry> next_history_;
   SphereNeighbourList neighbours_;
+  std::vector<PairConstants> pair_constants_;  // of neighbours_'s pairs, as of build
+  long pair_constants_build_ = -1;
+  std::vector<double> wall_damping_N_s_m_;  // c_n of each sphere against a wall
   double contact_period_s_ = 0.0;
   double time_s_ = 0.0;
 };
