@@ -10,6 +10,13 @@
 // generic form, instantiated for D2Q9, gives its results to round-off.
 // The pieces are always inlined: in the 3D kernel's large row functions GCC
 // otherwise left some of them as calls.
+//
+// Every sum over directions and components skips the terms whose lattice
+// coefficient c_ia (or c_ia c_ib) is zero. The loops are unrolled, so each test
+// is a compile-time constant; without it GCC must keep every 0 * x (IEEE: x may
+// be infinite, or -0), which was most of a D3Q19 cell's arithmetic. Adding a
+// zero term leaves a finite sum's value unchanged and c = +-1 multiplies
+// exactly, so the results are the same bits as the full sums'.
 #pragma once
 
 #include <array>
@@ -40,7 +47,8 @@ template <class L>
   for (int i = 0; i < L::kQ; ++i) {
     rho += f[i];
 #pragma GCC unroll 32
-    for (int a = 0; a < L::kD; ++a) j[a] += L::kC[i][a] * f[i];
+    for (int a = 0; a < L::kD; ++a)
+      if (L::kC[i][a] != 0) j[a] += L::kC[i][a] * f[i];
   }
   // Member by member: a brace-initialised u is a block store that stops a
   // loop over cells from vectorizing.
@@ -62,12 +70,13 @@ template <class L>
 #pragma GCC unroll 32
     for (int a = 0; a < L::kD; ++a)
 #pragma GCC unroll 32
-      for (int b = a; b < L::kD; ++b) pi[a][b] += L::kC[i][a] * L::kC[i][b] * f[i];
+      for (int b = a; b < L::kD; ++b)
+        if (L::kC[i][a] * L::kC[i][b] != 0) pi[a][b] += L::kC[i][a] * L::kC[i][b] * f[i];
 #pragma GCC unroll 32
   for (int a = 0; a < L::kD; ++a) {
 #pragma GCC unroll 32
     for (int b = a; b < L::kD; ++b) {
-      pi[a][b] -= m.rho * (m.u[a] * m.u[b] + (a == b ? L::kCs2 : 0.0));
+      pi[a][b] -= m.rho * (a == b ? m.u[a] * m.u[b] + L::kCs2 : m.u[a] * m.u[b]);
       pi[b][a] = pi[a][b];
     }
   }
@@ -93,50 +102,19 @@ template <int kD>
   return smagorinsky_relaxation_from_norm(tau0, les_coefficient, lattice_stress_norm<kD>(pi), inv_rho);
 }
 
-// The same tau* straight from a cell's populations: the moments of
-// lattice_moments, Pi of lattice_stress_neq and the closed form above, the
-// same arithmetic in the same order, written again in scalars and local
-// arrays. The structs those functions pass stop GCC from vectorizing a loop
-// over cells (the LES pass of les_pass.hpp), and building them from this
-// form instead made the scalar collision slower (bench/README.md), so the
-// arithmetic is written twice; the fused operator takes tau* from here, so
-// the two cannot drift apart unnoticed (PipeLesPass.*).
+// The same tau* straight from a cell's populations, as lattice_collide
+// computes it (the 3D IMB's relaxation time of a covered cell).
 template <class L>
 [[gnu::always_inline]] inline LesRelaxation lattice_les_relaxation(const double (&f)[L::kQ],
                                                                    const Vector<L::kD>& accel,
                                                                    double tau0, double les_coefficient) {
-  constexpr int kD = L::kD;
-  double rho = 0, j[kD] = {};
-#pragma GCC unroll 32
-  for (int i = 0; i < L::kQ; ++i) {
-    rho += f[i];
-#pragma GCC unroll 32
-    for (int a = 0; a < kD; ++a) j[a] += L::kC[i][a] * f[i];
-  }
-  const double inv_rho = 1.0 / rho;
-  double u[kD];
-#pragma GCC unroll 32
-  for (int a = 0; a < kD; ++a) u[a] = j[a] * inv_rho + 0.5 * accel[a];
-  double pi[kD][kD] = {};
-#pragma GCC unroll 32
-  for (int i = 0; i < L::kQ; ++i)
-#pragma GCC unroll 32
-    for (int a = 0; a < kD; ++a)
-#pragma GCC unroll 32
-      for (int b = a; b < kD; ++b) pi[a][b] += L::kC[i][a] * L::kC[i][b] * f[i];
-#pragma GCC unroll 32
-  for (int a = 0; a < kD; ++a) {
-#pragma GCC unroll 32
-    for (int b = a; b < kD; ++b) {
-      pi[a][b] -= rho * (u[a] * u[b] + (a == b ? L::kCs2 : 0.0));
-      pi[b][a] = pi[a][b];
-    }
-  }
-  return smagorinsky_relaxation_from_norm(tau0, les_coefficient, lattice_stress_norm<kD>(pi), inv_rho);
+  const Moments<L> m = lattice_moments<L>(f, accel);
+  return lattice_smagorinsky_relaxation<L::kD>(tau0, les_coefficient, lattice_stress_neq<L>(f, m), m.inv_rho);
 }
 
-// f_i = keep f_i + w_i [a + 3 c_i.J + 4.5 (c_i c_i - I/3):S] for every direction.
-template <class L>
+// f_i = keep f_i + w_i [a + 3 c_i.J + 4.5 (c_i c_i - I/3):S] for every direction;
+// without kKeep f_i = w_i [...] (keep = 0, whose 0 * f_i the compiler must keep).
+template <class L, bool kKeep>
 [[gnu::always_inline]] inline void lattice_hermite_populations(double (&f)[L::kQ], double keep, double a,
                                         const Vector<L::kD>& j, const Tensor<L::kD>& s) {
   double trace = 0;
@@ -147,11 +125,13 @@ template <class L>
     double cj = 0, ccs = 0;
 #pragma GCC unroll 32
     for (int d = 0; d < L::kD; ++d) {
-      cj += L::kC[i][d] * j[d];
+      if (L::kC[i][d] != 0) cj += L::kC[i][d] * j[d];
 #pragma GCC unroll 32
-      for (int e = 0; e < L::kD; ++e) ccs += L::kC[i][d] * L::kC[i][e] * s[d][e];
+      for (int e = 0; e < L::kD; ++e)
+        if (L::kC[i][d] * L::kC[i][e] != 0) ccs += L::kC[i][d] * L::kC[i][e] * s[d][e];
     }
-    f[i] = keep * f[i] + L::kWeight[i] * (a + 3.0 * cj + 4.5 * (ccs - L::kCs2 * trace));
+    const double hermite = L::kWeight[i] * (a + 3.0 * cj + 4.5 * (ccs - L::kCs2 * trace));
+    f[i] = kKeep ? keep * f[i] + hermite : hermite;
   }
 }
 
@@ -179,11 +159,12 @@ template <class L, CollisionOperator kOp, bool kLes, bool kForce>
   Tensor<kD> pi{};
   if constexpr (kLes || kOp == CollisionOperator::kRegularized) pi = lattice_stress_neq<L>(f, m);
   if constexpr (kLes) {
-    const LesRelaxation les = lattice_les_relaxation<L>(f, g, relaxation.tau0, les_coefficient);
+    const LesRelaxation les = lattice_smagorinsky_relaxation<kD>(relaxation.tau0, les_coefficient, pi, m.inv_rho);
     tau = les.tau;
     omega = les.omega;
   }
   // Guo's source: first moment F = rho g, second moment u F + F u, weighted (1 - omega/2).
+  // Without a force its zero terms are left out (the same bits, as above).
   const double source = kForce ? 1.0 - 0.5 * omega : 0.0;
   Vector<kD> j{}, force{};
 #pragma GCC unroll 32
@@ -199,23 +180,33 @@ template <class L, CollisionOperator kOp, bool kLes, bool kForce>
     const double half_force = kForce ? 0.5 * keep : 0.0;
 #pragma GCC unroll 32
     for (int a = 0; a < kD; ++a) {
-      first[a] = j[a] - half_force * m.rho * g[a] + force[a];
+      first[a] = kForce ? j[a] - half_force * m.rho * g[a] + force[a] : j[a];
 #pragma GCC unroll 32
-      for (int b = 0; b < kD; ++b)
-        s[a][b] = m.u[a] * j[b] + keep * pi[a][b] + m.u[a] * force[b] + m.u[b] * force[a];
+      for (int b = 0; b < kD; ++b) {
+        s[a][b] = m.u[a] * j[b] + keep * pi[a][b];
+        if constexpr (kForce) s[a][b] = s[a][b] + m.u[a] * force[b] + m.u[b] * force[a];
+      }
     }
-    lattice_hermite_populations<L>(f, 0.0, m.rho, first, s);
+    lattice_hermite_populations<L, false>(f, 0.0, m.rho, first, s);
   } else {
 #pragma GCC unroll 32
     for (int a = 0; a < kD; ++a) {
-      first[a] = omega * j[a] + force[a];
+      first[a] = kForce ? omega * j[a] + force[a] : omega * j[a];
 #pragma GCC unroll 32
-      for (int b = 0; b < kD; ++b)
-        s[a][b] = omega * m.u[a] * j[b] + m.u[a] * force[b] + m.u[b] * force[a];
+      for (int b = 0; b < kD; ++b) {
+        s[a][b] = omega * m.u[a] * j[b];
+        if constexpr (kForce) s[a][b] = s[a][b] + m.u[a] * force[b] + m.u[b] * force[a];
+      }
     }
-    lattice_hermite_populations<L>(f, 1.0 - omega, omega * m.rho, first, s);
+    lattice_hermite_populations<L, true>(f, 1.0 - omega, omega * m.rho, first, s);
   }
-  return {m.rho, m.u, tau};
+  // Member by member, as in lattice_moments.
+  LatticeCollided<L> out;
+  out.rho = m.rho;
+#pragma GCC unroll 32
+  for (int a = 0; a < kD; ++a) out.u[a] = m.u[a];
+  out.tau = tau;
+  return out;
 }
 
 // f_eq_i = w_i rho [1 + 3 c.u + 4.5 (c.u)^2 - 1.5 u.u]

@@ -10,7 +10,6 @@
 #include <utility>
 
 #include "engine/lbm/lattice_collision.hpp"
-#include "engine/lbm/les_pass.hpp"
 
 namespace pf::lbm {
 
@@ -58,6 +57,10 @@ struct RowPointers {
   int shift1[kQ3], shift2[kQ3];
   double a[kQ3], b[kQ3];
   Real* dst[kQ3];
+  // dst[i] = dst[0] + i * dst_stride (one allocation), which the SIMD
+  // collision stores through: a base and a stride are an affine address to
+  // the vectorizer, a pointer loaded from dst[i] needed scatter stores.
+  std::ptrdiff_t dst_stride;
   // Wall-function rows: the cell's own post-collision populations and each
   // wall link's moving-wall weight (0 off the links).
   const Real* self[kQ3];
@@ -103,26 +106,6 @@ struct PlaneSums {
 template <class Real>
 inline Real seam_source(const Real* row, const Real* below, const Real* above, int x, int nx) {
   return x < 0 ? *below : x >= nx ? *above : row[x];
-}
-
-// Streams one cell: f_i = a s1 + b s2; the mass correction moves the wall
-// links' gain against half-way bounce-back, sum (a - 1) s1 + b s2, out of the
-// rest population (s1 is the bounced population f_out(x) on every wall link).
-template <bool kWallRow, class Real>
-inline void stream_cell(double (&f)[kQ3], const double (&v1)[kQ3], const double (&v2)[kQ3],
-                        const RowPointers<Real>& p, bool conserve_mass) {
-  if constexpr (!kWallRow) {
-#pragma GCC unroll 32
-    for (int i = 0; i < kQ3; ++i) f[i] = v1[i];
-  } else {
-    double gain = 0;
-#pragma GCC unroll 32
-    for (int i = 0; i < kQ3; ++i) {
-      f[i] = p.a[i] * v1[i] + p.b[i] * v2[i];
-      gain += (p.a[i] - 1.0) * v1[i] + p.b[i] * v2[i];
-    }
-    if (conserve_mass) f[0] -= gain;
-  }
 }
 
 // Collides one streamed cell with the base `relaxation` (the LES on top with
@@ -172,54 +155,6 @@ inline LatticeCollided<L> wall_function_cell(const double (&v1)[kQ3], const doub
     for (int d = 0; d < 3; ++d) cell.accel[d] -= a * u[d];
   }
   return collide_and_store<kOp, kLes, true>(f, p.dst, x, cell.relaxation, cell);
-}
-
-// The LES's (tau*, 1/tau*) of columns [begin, end) into tau[x - begin] and
-// omega[x - begin]: the function lattice_collide<L, kOp, true, kForce>
-// computes them with, in a loop of its own (les_pass.hpp). stream(x, f) gives column x's streamed populations.
-template <bool kForce, class Stream>
-[[gnu::noinline]] void les_relaxation_run(int begin, int end, const KernelInputs& k, Stream&& stream,
-                               double* tau, double* omega) {
-  Vector<3> g{};
-  if constexpr (kForce) g = k.accel;
-#pragma omp simd
-  for (int x = begin; x < end; ++x) {
-    double f[kQ3];
-    stream(x, f);
-    const LesRelaxation les = lattice_les_relaxation<L>(f, g, k.relaxation.tau0, k.les_coefficient);
-    tau[x - begin] = les.tau;
-    omega[x - begin] = les.omega;
-  }
-}
-
-// Streams, collides and stores columns [begin, end), handing each column's
-// moments to record(x, c). With kLes the relaxation times come from a pass of
-// their own over runs of the columns; the collision that follows is the same
-// arithmetic as the fused one, so the populations are the same bits.
-template <CollisionOperator kOp, bool kLes, bool kForce, class Real, class Stream, class Record>
-inline void collide_columns(int begin, int end, const KernelInputs& k, Stream&& stream,
-                            Real* const (&dst)[kQ3], Record&& record) {
-  if constexpr (!kLes) {
-    for (int x = begin; x < end; ++x) {
-      double f[kQ3];
-      stream(x, f);
-      record(x, collide_and_store<kOp, false, kForce>(f, dst, x, k.relaxation, k));
-    }
-  } else {
-    in_les_runs(
-        begin, end,
-        [&](int b, int e, double* tau, double* omega) {
-          les_relaxation_run<kForce>(b, e, k, stream, tau, omega);
-        },
-        [&](int b, int e, const double* tau, const double* omega) {
-          for (int x = b; x < e; ++x) {
-            double f[kQ3];
-            stream(x, f);
-            record(x, collide_and_store<kOp, false, kForce>(f, dst, x,
-                                                            RowRelaxation{tau[x - b], omega[x - b]}, k));
-          }
-        });
-  }
 }
 
 inline double speed2(const LatticeCollided<L>& c) {
@@ -387,110 +322,175 @@ void PipeFluidSolver::initialize_equilibrium(std::span<const double> rho, std::s
 
 namespace {
 
-// One row: the seam columns (every column when nx < 3) read the ghost planes
-// beyond the slab; the interior is one loop over unit-stride sources. Each
-// column's moments are added to its plane's sums; returns the row's largest u^2.
-template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallRow, bool kWallFunction,
-          class Real>
-double stream_collide_row(const KernelInputs k, const RowPointers<Real>& p, int nx,
-                          const PlaneSums& sums) {
-  double seam_max_u2 = 0;
-  const auto add = [&sums, &seam_max_u2](int x, const LatticeCollided<L>& c) {
-    sums.mass[x] += c.rho;
-    sums.mx[x] += c.rho * c.u[0];
-    sums.my[x] += c.rho * c.u[1];
-    sums.mz[x] += c.rho * c.u[2];
-    seam_max_u2 = std::max(seam_max_u2, speed2(c));
-    if (sums.bin_mass) {
-      sums.bin_mass[x] += c.rho;
-      sums.bin_mx[x] += c.rho * c.u[0];
-    }
-  };
-  if constexpr (kWallFunction) {
-    for (int x = 0; x < nx; ++x) {
-      double v1[kQ3], v2[kQ3];
-#pragma GCC unroll 32
-      for (int i = 0; i < kQ3; ++i) {
-        v1[i] = widened(seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx), i);
-        v2[i] = widened(seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx), i);
+// A row is streamed and collided in chunks of kRowChunk columns: the chunk's
+// streamed populations (float64, direction by direction) and the wall rows'
+// mass correction stay in L1 between the two.
+constexpr int kRowChunk = 128;
+// The collision loop's width: eight float64 lanes of AVX-512. A chunk's
+// columns are collided in whole blocks of kLanes, and a remainder as one more
+// block that ends at the chunk's end, so that no column goes through the
+// scalar remainder loop: a column collided twice reads the same streamed
+// values and writes the same bits (the pull kernel writes the other lattice).
+constexpr int kLanes = 8;
+
+struct StreamedChunk {
+  alignas(64) double f[kQ3][kRowChunk];
+  alignas(64) double gain[kRowChunk];
+};
+
+// Streams columns [begin, end) of a row into chunk.f[i][x - begin]: f_i = a s1
+// + b s2, where the mass correction moves the wall links' gain against
+// half-way bounce-back, sum_i (a - 1) s1 + b s2 (summed in direction order), out
+// of the rest population (s1 is the bounced population f_out(x) on every wall
+// link). The seam columns x = 0 and nx - 1 read the ghost planes beyond the
+// slab; every other source is unit stride.
+template <bool kWallRow, class Real>
+void stream_chunk(const RowPointers<Real>& p, int nx, int begin, int end, bool conserve_mass,
+                  StreamedChunk& chunk) {
+  const int width = end - begin;
+  const int inner_begin = std::max(begin, 1), inner_end = std::min(end, nx - 1);
+  if constexpr (kWallRow) std::fill_n(chunk.gain, width, 0.0);
+#pragma GCC unroll 1
+  for (int i = 0; i < kQ3; ++i) {
+    double* const f = chunk.f[i];
+    double* const gain = chunk.gain;
+    const Real* const s1 = p.s1[i];
+    const Real* const s2 = p.s2[i];
+    const double a = p.a[i], b = p.b[i];
+    const auto stream_seam = [&](int x) {
+      const double v1 = widened(seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx), i);
+      if constexpr (kWallRow) {
+        const double v2 = widened(seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx), i);
+        f[x - begin] = a * v1 + b * v2;
+        gain[x - begin] += (a - 1.0) * v1 + b * v2;
+      } else {
+        f[x - begin] = v1;
       }
-      add(x, wall_function_cell<kOp, kLes>(v1, v2, p, x, k));
+    };
+    if (begin == 0) stream_seam(0);
+    if (end == nx && nx > 1) stream_seam(nx - 1);
+    if constexpr (kWallRow) {
+#pragma omp simd
+      for (int x = inner_begin; x < inner_end; ++x) {
+        const double v1 = widened(s1[x], i), v2 = widened(s2[x], i);
+        f[x - begin] = a * v1 + b * v2;
+        gain[x - begin] += (a - 1.0) * v1 + b * v2;
+      }
+    } else {
+#pragma omp simd
+      for (int x = inner_begin; x < inner_end; ++x) f[x - begin] = widened(s1[x], i);
     }
-    return seam_max_u2;
   }
-  const auto seam_stream = [&p, &k, nx](int x, double (&f)[kQ3]) {
+  if constexpr (kWallRow) {
+    if (conserve_mass)
+      for (int x = 0; x < width; ++x) chunk.f[0][x] -= chunk.gain[x];
+  }
+}
+
+// Each column's density and momentum, for the plane sums after the row.
+struct RowMoments {
+  double *mass, *mx, *my, *mz;
+};
+
+// Collides the streamed column `column` of a chunk into column x of the row,
+// stores its moments and returns its u^2. Its locals live here rather than in
+// the SIMD loop of collide_columns: OpenMP privatizes the loop's own locals
+// per lane before inlining, and a private LatticeCollided (with its array u)
+// would need scatter stores, which left the loop scalar.
+template <CollisionOperator kOp, bool kLes, bool kForce, class Real>
+[[gnu::always_inline]] inline double collide_column(const StreamedChunk& chunk, int column, int x,
+                                                    Real* const dst, const std::ptrdiff_t dst_stride,
+                                                    const RowRelaxation relaxation,
+                                                    double les_coefficient, const Vector<3>& accel,
+                                                    const RowMoments& out) {
+  double f[kQ3];
+#pragma GCC unroll 32
+  for (int i = 0; i < kQ3; ++i) f[i] = chunk.f[i][column];
+  const LatticeCollided<L> cell = lattice_collide<L, kOp, kLes, kForce>(f, relaxation, les_coefficient, accel);
+#pragma GCC unroll 32
+  for (int i = 0; i < kQ3; ++i) dst[i * dst_stride + x] = store_population<Real, L>(f[i], i);
+  out.mass[x] = cell.rho;
+  out.mx[x] = cell.rho * cell.u[0];
+  out.my[x] = cell.rho * cell.u[1];
+  out.mz[x] = cell.rho * cell.u[2];
+  return speed2(cell);
+}
+
+// Collides the streamed columns [begin, begin + count) of a chunk that starts
+// at column chunk_begin (collide_column) and returns their largest u^2 (a
+// maximum: exact in any order). A count that is a multiple of kLanes runs in
+// AVX-512 iterations only. Each lane's arithmetic is the scalar operator's,
+// with no contraction (engine/CMakeLists.txt), so a cell's bits do not depend
+// on the lane or on where a rank's seams are.
+template <CollisionOperator kOp, bool kLes, bool kForce, class Real>
+double collide_columns(const StreamedChunk& chunk, int chunk_begin, int begin, int count, Real* const dst,
+                       const std::ptrdiff_t dst_stride, const KernelInputs& k, const RowMoments& out) {
+  const RowRelaxation relaxation = k.relaxation;
+  const double les_coefficient = k.les_coefficient;
+  const Vector<3> accel = k.accel;
+  const int offset = begin - chunk_begin;
+  double max_u2 = 0;
+#pragma omp simd reduction(max : max_u2)
+  for (int c = 0; c < count; ++c)
+    max_u2 = std::max(max_u2, collide_column<kOp, kLes, kForce>(chunk, offset + c, begin + c, dst, dst_stride,
+                                                                relaxation, les_coefficient, accel, out));
+  return max_u2;
+}
+
+// One row without a wall function: chunk by chunk, stream (stream_chunk) and
+// collide (collide_columns) every column, then add each column's moments to its
+// plane's sums; returns the row's largest u^2.
+template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallRow, class Real>
+double stream_collide_row(const KernelInputs& k, const RowPointers<Real>& p, int nx, const PlaneSums& sums) {
+  const RowMoments moments{sums.row, sums.row + nx, sums.row + 2 * nx, sums.row + 3 * nx};
+  StreamedChunk chunk;
+  double max_u2 = 0;
+  for (int begin = 0; begin < nx; begin += kRowChunk) {
+    const int end = std::min(nx, begin + kRowChunk);
+    stream_chunk<kWallRow>(p, nx, begin, end, k.conserve_mass, chunk);
+    const int width = end - begin;
+    const int whole = width < kLanes ? width : width - width % kLanes;
+    max_u2 = std::max(max_u2, collide_columns<kOp, kLes, kForce>(chunk, begin, begin, whole, p.dst[0], p.dst_stride, k, moments));
+    if (whole < width)
+      max_u2 = std::max(max_u2, collide_columns<kOp, kLes, kForce>(chunk, begin, end - kLanes, kLanes, p.dst[0],
+                                                                   p.dst_stride, k, moments));
+  }
+  for (int x = 0; x < nx; ++x) {
+    sums.mass[x] += moments.mass[x];
+    sums.mx[x] += moments.mx[x];
+    sums.my[x] += moments.my[x];
+    sums.mz[x] += moments.mz[x];
+  }
+  if (sums.bin_mass) {
+    for (int x = 0; x < nx; ++x) {
+      sums.bin_mass[x] += moments.mass[x];
+      sums.bin_mx[x] += moments.mx[x];
+    }
+  }
+  return max_u2;
+}
+
+// A wall-function row, column by column (wall_function_cell), every column
+// reading its sources as a seam column does.
+template <CollisionOperator kOp, bool kLes, class Real>
+double wall_function_row(const KernelInputs& k, const RowPointers<Real>& p, int nx, const PlaneSums& sums) {
+  double max_u2 = 0;
+  for (int x = 0; x < nx; ++x) {
     double v1[kQ3], v2[kQ3];
 #pragma GCC unroll 32
     for (int i = 0; i < kQ3; ++i) {
       v1[i] = widened(seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx), i);
       v2[i] = widened(seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx), i);
     }
-    stream_cell<kWallRow>(f, v1, v2, p, k.conserve_mass);
-  };
-  for (int x : {0, nx - 1}) {
-    collide_columns<kOp, kLes, kForce>(x, x + 1, k, seam_stream, p.dst, add);
-    if (nx == 1) return seam_max_u2;
-  }
-  // Local copies: the stores through dst must not make the compiler reload them.
-  const Real* s1[kQ3];
-  const Real* s2[kQ3];
-  Real* dst[kQ3];
-  double a[kQ3], b[kQ3];
-  for (int i = 0; i < kQ3; ++i) {
-    s1[i] = p.s1[i];
-    s2[i] = p.s2[i];
-    dst[i] = p.dst[i];
-    a[i] = p.a[i];
-    b[i] = p.b[i];
-  }
-  double* const mass = sums.mass;
-  double* const mx = sums.mx;
-  double* const my = sums.my;
-  double* const mz = sums.mz;
-  // The loop only stores each column's moments, added to the plane sums after
-  // it. Measured (pipe D = 48, 1 thread, CPU-time MLUPS): adding them in the
-  // loop itself, or forcing it to SIMD (omp simd) with per-plane sums, made
-  // the kernel some 30% slower than the one with register reductions it
-  // replaced; this is within 7% of that.
-  double* const row_mass = sums.row;
-  double* const row_mx = row_mass + nx;
-  double* const row_my = row_mx + nx;
-  double* const row_mz = row_my + nx;
-  double max_u2 = seam_max_u2;
-  const bool conserve_mass = k.conserve_mass;
-  const auto interior_stream = [&](int x, double (&f)[kQ3]) {
-    if constexpr (kWallRow) {
-      double gain = 0;
-#pragma GCC unroll 32
-      for (int i = 0; i < kQ3; ++i) {
-        const double v1 = widened(s1[i][x], i), v2 = widened(s2[i][x], i);
-        f[i] = a[i] * v1 + b[i] * v2;
-        gain += (a[i] - 1.0) * v1 + b[i] * v2;
-      }
-      if (conserve_mass) f[0] -= gain;
-    } else {
-#pragma GCC unroll 32
-      for (int i = 0; i < kQ3; ++i) f[i] = widened(s1[i][x], i);
-    }
-  };
-  collide_columns<kOp, kLes, kForce>(1, nx - 1, k, interior_stream, dst,
-                                     [&](int x, const LatticeCollided<L>& c) {
-                                       row_mass[x] = c.rho;
-                                       row_mx[x] = c.rho * c.u[0];
-                                       row_my[x] = c.rho * c.u[1];
-                                       row_mz[x] = c.rho * c.u[2];
-                                       max_u2 = std::max(max_u2, speed2(c));
-                                     });
-  for (int x = 1; x < nx - 1; ++x) {
-    mass[x] += row_mass[x];
-    mx[x] += row_mx[x];
-    my[x] += row_my[x];
-    mz[x] += row_mz[x];
-  }
-  if (sums.bin_mass) {
-    for (int x = 1; x < nx - 1; ++x) {
-      sums.bin_mass[x] += row_mass[x];
-      sums.bin_mx[x] += row_mx[x];
+    const LatticeCollided<L> c = wall_function_cell<kOp, kLes>(v1, v2, p, x, k);
+    sums.mass[x] += c.rho;
+    sums.mx[x] += c.rho * c.u[0];
+    sums.my[x] += c.rho * c.u[1];
+    sums.mz[x] += c.rho * c.u[2];
+    max_u2 = std::max(max_u2, speed2(c));
+    if (sums.bin_mass) {
+      sums.bin_mass[x] += c.rho;
+      sums.bin_mx[x] += c.rho * c.u[0];
     }
   }
   return max_u2;
@@ -499,9 +499,9 @@ double stream_collide_row(const KernelInputs k, const RowPointers<Real>& p, int 
 template <CollisionOperator kOp, bool kLes, bool kForce, class Real>
 double dispatch_row(const KernelInputs& k, const RowPointers<Real>& p, int nx, bool wall_row,
                     const PlaneSums& sums) {
-  if (!wall_row) return stream_collide_row<kOp, kLes, kForce, false, false>(k, p, nx, sums);
-  return k.wall_function ? stream_collide_row<kOp, kLes, kForce, true, true>(k, p, nx, sums)
-                         : stream_collide_row<kOp, kLes, kForce, true, false>(k, p, nx, sums);
+  if (!wall_row) return stream_collide_row<kOp, kLes, kForce, false>(k, p, nx, sums);
+  return k.wall_function ? wall_function_row<kOp, kLes>(k, p, nx, sums)
+                         : stream_collide_row<kOp, kLes, kForce, true>(k, p, nx, sums);
 }
 
 template <CollisionOperator kOp, class Real>
@@ -584,6 +584,7 @@ PipeStepTotals PipeFluidSolver::step_on(Populations<Real>& pop) {
         p.a[i] = pull.a;
         p.b[i] = pull.b;
         p.dst[i] = pop.next.direction(i) + std::ptrdiff_t(plan.row) * nx;
+        p.dst_stride = static_cast<std::ptrdiff_t>(pop.next.stride());
         p.self[i] = pop.current.direction(i) + std::ptrdiff_t(plan.row) * nx;
         p.wall_term[i] = plan.wall_term[i];
       }
