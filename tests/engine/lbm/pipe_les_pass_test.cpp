@@ -1,7 +1,8 @@
-// The 3D kernel's LES in a pass of its own (engine/lbm/les_pass.hpp,
-// pipe_fluid_solver.cpp): each cell's tau* is computed in a loop before the
-// collision, which then relaxes with it. The arithmetic is that of the fused
-// operator lattice_collide<L, kOp, true, kForce> (lattice_collision.hpp), so
+// The 3D kernel's SIMD collision with the LES (pipe_fluid_solver.cpp): eight
+// cells per vector, a row's last block of eight shifted back over columns
+// already collided (nx = 9 here: one whole block and one shifted one). Each
+// lane's arithmetic is that of the scalar fused operator
+// lattice_collide<L, kOp, true, kForce> (lattice_collision.hpp), so
 // these tests hold the kernel to it bit for bit, as
 // Smagorinsky.ZeroConstantIs*BitForBit and CollisionForm.Kernel* hold the 2D pass:
 // - every fluid cell's post-collision populations after one step() equal the
