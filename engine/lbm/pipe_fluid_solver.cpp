@@ -108,55 +108,6 @@ inline Real seam_source(const Real* row, const Real* below, const Real* above, i
   return x < 0 ? *below : x >= nx ? *above : row[x];
 }
 
-// Collides one streamed cell with the base `relaxation` (the LES on top with
-// kLes), stores it at column x and returns its moments for the sums.
-template <CollisionOperator kOp, bool kLes, bool kForce, class Real>
-inline LatticeCollided<L> collide_and_store(double (&f)[kQ3], Real* const (&dst)[kQ3], int x,
-                                            const RowRelaxation relaxation, const KernelInputs& k) {
-  const LatticeCollided<L> c =
-      lattice_collide<L, kOp, kLes, kForce>(f, relaxation, k.les_coefficient, k.accel);
-#pragma GCC unroll 32
-  for (int i = 0; i < kQ3; ++i) dst[i][x] = store_population<Real, L>(f[i], i);
-  return c;
-}
-
-// A wall-function cell: its wall links return as from a wall moving with the
-// cell's own last wall-parallel velocity u_s (Bouzidi's moving-wall term), so
-// that they carry (almost) no shear, and the wall law's stress -u_tau^2 u_s/|u_s|
-// over the cell's share of the wall is a Guo force on it.
-template <CollisionOperator kOp, bool kLes, class Real>
-inline LatticeCollided<L> wall_function_cell(const double (&v1)[kQ3], const double (&v2)[kQ3],
-                                             const RowPointers<Real>& p, int x, const KernelInputs& k) {
-  double rho = 0, j[3] = {0, 0, 0};
-#pragma GCC unroll 32
-  for (int i = 0; i < kQ3; ++i) {
-    const double g = widened(p.self[i][x], i);
-    rho += g;
-    for (int d = 0; d < 3; ++d) j[d] += L::kC[i][d] * g;
-  }
-  double u[3] = {j[0] / rho, j[1] / rho, j[2] / rho};
-  const double radial = u[1] * k.radial_y + u[2] * k.radial_z;
-  u[1] -= radial * k.radial_y;
-  u[2] -= radial * k.radial_z;
-  const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  double f[kQ3];
-  double gain = 0;
-#pragma GCC unroll 32
-  for (int i = 0; i < kQ3; ++i) {
-    const double wall = p.wall_term[i] * (L::kC[i][0] * u[0] + L::kC[i][1] * u[1] + L::kC[i][2] * u[2]);
-    f[i] = p.a[i] * v1[i] + p.b[i] * v2[i] + wall;
-    gain += (p.a[i] - 1.0) * v1[i] + p.b[i] * v2[i] + wall;
-  }
-  if (k.conserve_mass) f[0] -= gain;
-  KernelInputs cell = k;
-  if (speed > 0) {
-    const double u_tau = k.wall_function->friction_velocity(speed, k.wall_distance);
-    const double a = u_tau * u_tau * k.wall_share / speed;
-    for (int d = 0; d < 3; ++d) cell.accel[d] -= a * u[d];
-  }
-  return collide_and_store<kOp, kLes, true>(f, p.dst, x, cell.relaxation, cell);
-}
-
 inline double speed2(const LatticeCollided<L>& c) {
   return c.u[0] * c.u[0] + c.u[1] * c.u[1] + c.u[2] * c.u[2];
 }
@@ -336,17 +287,57 @@ constexpr int kLanes = 8;
 struct StreamedChunk {
   alignas(64) double f[kQ3][kRowChunk];
   alignas(64) double gain[kRowChunk];
+  // Wall-function rows: each column's wall-parallel velocity u_s and its
+  // body acceleration with the wall law's force (wall_function_columns).
+  alignas(64) double slip[3][kRowChunk];
+  alignas(64) double accel[3][kRowChunk];
 };
 
+// A wall-function row's columns [begin, end): their wall links return as from
+// a wall moving with the cell's own last wall-parallel velocity u_s (Bouzidi's
+// moving-wall term, added in stream_chunk), so that they carry (almost) no
+// shear, and the wall law's stress -u_tau^2 u_s/|u_s| over the cell's share of
+// the wall is a Guo force on it. Column by column: the wall law is a call.
+template <class Real>
+void wall_function_columns(const RowPointers<Real>& p, int begin, int end, const KernelInputs& k,
+                           StreamedChunk& chunk) {
+  for (int x = begin; x < end; ++x) {
+    double rho = 0, j[3] = {0, 0, 0};
+#pragma GCC unroll 32
+    for (int i = 0; i < kQ3; ++i) {
+      const double g = widened(p.self[i][x], i);
+      rho += g;
+      for (int d = 0; d < 3; ++d) j[d] += L::kC[i][d] * g;
+    }
+    double u[3] = {j[0] / rho, j[1] / rho, j[2] / rho};
+    const double radial = u[1] * k.radial_y + u[2] * k.radial_z;
+    u[1] -= radial * k.radial_y;
+    u[2] -= radial * k.radial_z;
+    const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    double accel[3] = {k.accel[0], k.accel[1], k.accel[2]};
+    if (speed > 0) {
+      const double u_tau = k.wall_function->friction_velocity(speed, k.wall_distance);
+      const double a = u_tau * u_tau * k.wall_share / speed;
+      for (int d = 0; d < 3; ++d) accel[d] -= a * u[d];
+    }
+    for (int d = 0; d < 3; ++d) {
+      chunk.slip[d][x - begin] = u[d];
+      chunk.accel[d][x - begin] = accel[d];
+    }
+  }
+}
+
 // Streams columns [begin, end) of a row into chunk.f[i][x - begin]: f_i = a s1
-// + b s2, where the mass correction moves the wall links' gain against
-// half-way bounce-back, sum_i (a - 1) s1 + b s2 (summed in direction order), out
-// of the rest population (s1 is the bounced population f_out(x) on every wall
-// link). The seam columns x = 0 and nx - 1 read the ghost planes beyond the
-// slab; every other source is unit stride.
-template <bool kWallRow, class Real>
+// + b s2 (+ the moving-wall term with kWallFunction, from chunk.slip), where
+// the mass correction moves the wall links' gain against half-way
+// bounce-back, sum_i (a - 1) s1 + b s2 (+ the same term), summed in direction
+// order, out of the rest population (s1 is the bounced population f_out(x) on
+// every wall link). The seam columns x = 0 and nx - 1 read the ghost planes
+// beyond the slab; every other source is unit stride.
+template <bool kWallRow, bool kWallFunction, class Real>
 void stream_chunk(const RowPointers<Real>& p, int nx, int begin, int end, bool conserve_mass,
                   StreamedChunk& chunk) {
+  static_assert(kWallRow || !kWallFunction, "a wall function acts on wall rows");
   const int width = end - begin;
   const int inner_begin = std::max(begin, 1), inner_end = std::min(end, nx - 1);
   if constexpr (kWallRow) std::fill_n(chunk.gain, width, 0.0);
@@ -357,25 +348,34 @@ void stream_chunk(const RowPointers<Real>& p, int nx, int begin, int end, bool c
     const Real* const s1 = p.s1[i];
     const Real* const s2 = p.s2[i];
     const double a = p.a[i], b = p.b[i];
-    const auto stream_seam = [&](int x) {
-      const double v1 = widened(seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx), i);
-      if constexpr (kWallRow) {
-        const double v2 = widened(seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx), i);
+    const double wall_term = p.wall_term[i];
+    const double cx = L::kC[i][0], cy = L::kC[i][1], cz = L::kC[i][2];
+    // Column x's pull from its two sources.
+    const auto pull = [&](int x, double v1, double v2) {
+      if constexpr (kWallFunction) {
+        const int c = x - begin;
+        const double wall =
+            wall_term * (cx * chunk.slip[0][c] + cy * chunk.slip[1][c] + cz * chunk.slip[2][c]);
+        f[c] = a * v1 + b * v2 + wall;
+        gain[c] += (a - 1.0) * v1 + b * v2 + wall;
+      } else if constexpr (kWallRow) {
         f[x - begin] = a * v1 + b * v2;
         gain[x - begin] += (a - 1.0) * v1 + b * v2;
       } else {
         f[x - begin] = v1;
       }
     };
+    const auto stream_seam = [&](int x) {
+      const double v1 = widened(seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx), i);
+      const double v2 =
+          kWallRow ? widened(seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx), i) : 0.0;
+      pull(x, v1, v2);
+    };
     if (begin == 0) stream_seam(0);
     if (end == nx && nx > 1) stream_seam(nx - 1);
     if constexpr (kWallRow) {
 #pragma omp simd
-      for (int x = inner_begin; x < inner_end; ++x) {
-        const double v1 = widened(s1[x], i), v2 = widened(s2[x], i);
-        f[x - begin] = a * v1 + b * v2;
-        gain[x - begin] += (a - 1.0) * v1 + b * v2;
-      }
+      for (int x = inner_begin; x < inner_end; ++x) pull(x, widened(s1[x], i), widened(s2[x], i));
     } else {
 #pragma omp simd
       for (int x = inner_begin; x < inner_end; ++x) f[x - begin] = widened(s1[x], i);
@@ -397,7 +397,7 @@ struct RowMoments {
 // the SIMD loop of collide_columns: OpenMP privatizes the loop's own locals
 // per lane before inlining, and a private LatticeCollided (with its array u)
 // would need scatter stores, which left the loop scalar.
-template <CollisionOperator kOp, bool kLes, bool kForce, class Real>
+template <CollisionOperator kOp, bool kLes, bool kForce, bool kColumnAccel, class Real>
 [[gnu::always_inline]] inline double collide_column(const StreamedChunk& chunk, int column, int x,
                                                     Real* const dst, const std::ptrdiff_t dst_stride,
                                                     const RowRelaxation relaxation,
@@ -406,7 +406,9 @@ template <CollisionOperator kOp, bool kLes, bool kForce, class Real>
   double f[kQ3];
 #pragma GCC unroll 32
   for (int i = 0; i < kQ3; ++i) f[i] = chunk.f[i][column];
-  const LatticeCollided<L> cell = lattice_collide<L, kOp, kLes, kForce>(f, relaxation, les_coefficient, accel);
+  Vector<3> g = accel;
+  if constexpr (kColumnAccel) g = {chunk.accel[0][column], chunk.accel[1][column], chunk.accel[2][column]};
+  const LatticeCollided<L> cell = lattice_collide<L, kOp, kLes, kForce>(f, relaxation, les_coefficient, g);
 #pragma GCC unroll 32
   for (int i = 0; i < kQ3; ++i) dst[i * dst_stride + x] = store_population<Real, L>(f[i], i);
   out.mass[x] = cell.rho;
@@ -422,7 +424,7 @@ template <CollisionOperator kOp, bool kLes, bool kForce, class Real>
 // AVX-512 iterations only. Each lane's arithmetic is the scalar operator's,
 // with no contraction (engine/CMakeLists.txt), so a cell's bits do not depend
 // on the lane or on where a rank's seams are.
-template <CollisionOperator kOp, bool kLes, bool kForce, class Real>
+template <CollisionOperator kOp, bool kLes, bool kForce, bool kColumnAccel, class Real>
 double collide_columns(const StreamedChunk& chunk, int chunk_begin, int begin, int count, Real* const dst,
                        const std::ptrdiff_t dst_stride, const KernelInputs& k, const RowMoments& out) {
   const RowRelaxation relaxation = k.relaxation;
@@ -432,28 +434,32 @@ double collide_columns(const StreamedChunk& chunk, int chunk_begin, int begin, i
   double max_u2 = 0;
 #pragma omp simd reduction(max : max_u2)
   for (int c = 0; c < count; ++c)
-    max_u2 = std::max(max_u2, collide_column<kOp, kLes, kForce>(chunk, offset + c, begin + c, dst, dst_stride,
+    max_u2 = std::max(max_u2, collide_column<kOp, kLes, kForce, kColumnAccel>(chunk, offset + c, begin + c, dst, dst_stride,
                                                                 relaxation, les_coefficient, accel, out));
   return max_u2;
 }
 
-// One row without a wall function: chunk by chunk, stream (stream_chunk) and
-// collide (collide_columns) every column, then add each column's moments to its
-// plane's sums; returns the row's largest u^2.
-template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallRow, class Real>
+// One row, chunk by chunk: stream (stream_chunk, after wall_function_columns
+// with a wall function) and collide (collide_columns) every column, then add
+// each column's moments to its plane's sums; returns the row's largest u^2.
+template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallRow, bool kWallFunction, class Real>
 double stream_collide_row(const KernelInputs& k, const RowPointers<Real>& p, int nx, const PlaneSums& sums) {
+  // A wall function's force makes every column forced, each with its own acceleration.
+  constexpr bool kForced = kForce || kWallFunction;
   const RowMoments moments{sums.row, sums.row + nx, sums.row + 2 * nx, sums.row + 3 * nx};
   StreamedChunk chunk;
   double max_u2 = 0;
   for (int begin = 0; begin < nx; begin += kRowChunk) {
     const int end = std::min(nx, begin + kRowChunk);
-    stream_chunk<kWallRow>(p, nx, begin, end, k.conserve_mass, chunk);
+    if constexpr (kWallFunction) wall_function_columns(p, begin, end, k, chunk);
+    stream_chunk<kWallRow, kWallFunction>(p, nx, begin, end, k.conserve_mass, chunk);
     const int width = end - begin;
     const int whole = width < kLanes ? width : width - width % kLanes;
-    max_u2 = std::max(max_u2, collide_columns<kOp, kLes, kForce>(chunk, begin, begin, whole, p.dst[0], p.dst_stride, k, moments));
+    max_u2 = std::max(max_u2, collide_columns<kOp, kLes, kForced, kWallFunction>(
+                                  chunk, begin, begin, whole, p.dst[0], p.dst_stride, k, moments));
     if (whole < width)
-      max_u2 = std::max(max_u2, collide_columns<kOp, kLes, kForce>(chunk, begin, end - kLanes, kLanes, p.dst[0],
-                                                                   p.dst_stride, k, moments));
+      max_u2 = std::max(max_u2, collide_columns<kOp, kLes, kForced, kWallFunction>(
+                                    chunk, begin, end - kLanes, kLanes, p.dst[0], p.dst_stride, k, moments));
   }
   for (int x = 0; x < nx; ++x) {
     sums.mass[x] += moments.mass[x];
@@ -470,38 +476,12 @@ double stream_collide_row(const KernelInputs& k, const RowPointers<Real>& p, int
   return max_u2;
 }
 
-// A wall-function row, column by column (wall_function_cell), every column
-// reading its sources as a seam column does.
-template <CollisionOperator kOp, bool kLes, class Real>
-double wall_function_row(const KernelInputs& k, const RowPointers<Real>& p, int nx, const PlaneSums& sums) {
-  double max_u2 = 0;
-  for (int x = 0; x < nx; ++x) {
-    double v1[kQ3], v2[kQ3];
-#pragma GCC unroll 32
-    for (int i = 0; i < kQ3; ++i) {
-      v1[i] = widened(seam_source(p.row1[i], p.below1[i], p.above1[i], x + p.shift1[i], nx), i);
-      v2[i] = widened(seam_source(p.row2[i], p.below2[i], p.above2[i], x + p.shift2[i], nx), i);
-    }
-    const LatticeCollided<L> c = wall_function_cell<kOp, kLes>(v1, v2, p, x, k);
-    sums.mass[x] += c.rho;
-    sums.mx[x] += c.rho * c.u[0];
-    sums.my[x] += c.rho * c.u[1];
-    sums.mz[x] += c.rho * c.u[2];
-    max_u2 = std::max(max_u2, speed2(c));
-    if (sums.bin_mass) {
-      sums.bin_mass[x] += c.rho;
-      sums.bin_mx[x] += c.rho * c.u[0];
-    }
-  }
-  return max_u2;
-}
-
 template <CollisionOperator kOp, bool kLes, bool kForce, class Real>
 double dispatch_row(const KernelInputs& k, const RowPointers<Real>& p, int nx, bool wall_row,
                     const PlaneSums& sums) {
-  if (!wall_row) return stream_collide_row<kOp, kLes, kForce, false>(k, p, nx, sums);
-  return k.wall_function ? wall_function_row<kOp, kLes>(k, p, nx, sums)
-                         : stream_collide_row<kOp, kLes, kForce, true>(k, p, nx, sums);
+  if (!wall_row) return stream_collide_row<kOp, kLes, kForce, false, false>(k, p, nx, sums);
+  return k.wall_function ? stream_collide_row<kOp, kLes, kForce, true, true>(k, p, nx, sums)
+                         : stream_collide_row<kOp, kLes, kForce, true, false>(k, p, nx, sums);
 }
 
 template <CollisionOperator kOp, class Real>
