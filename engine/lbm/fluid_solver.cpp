@@ -112,12 +112,8 @@ struct RowSums {
   double mass = 0, mx = 0, my = 0, max_u2 = 0;
 };
 
-// The state a captured cell hands out, for every column of a row that has
-// captured cells: the fused loop stores it for the whole row with unit
-// stride (and stays one vectorised span), and the captured columns are
-// copied out after it (copy_captured). Splitting each row into its covered
-// and free runs instead, about 40 short runs per row in a dense bed, cost the
-// kernel its vectorisation.
+// The state a captured cell hands out: streamed[i][x], rho[x], ... for the
+// columns x of one capture span of a row (see stream_collide_row).
 inline constexpr int kRowCaptureFields = kQ + 4;
 struct RowCapture {
   double* streamed[kQ];  // streamed[i][x]
@@ -142,17 +138,42 @@ inline RowCapture row_capture(int nx) {
   return rc;
 }
 
-// Column x's captured state into slot `slot`; rs are the pointers the column
-// was collided through (row_sources or, at a seam column, cell_pointers).
+// A capture that writes run r's cells straight into their slots: column x of
+// the run is slot r.first_slot + (x - r.x_begin).
+inline RowCapture slot_capture(CapturedCells& captured, const CapturedCells::Run& r) {
+  const std::ptrdiff_t shift = static_cast<std::ptrdiff_t>(r.first_slot) - r.x_begin;
+  RowCapture rc{};
+  for (int i = 0; i < kQ; ++i) rc.streamed[i] = captured.streamed(i) + shift;
+  rc.rho = captured.rho() + shift;
+  rc.ux = captured.ux() + shift;
+  rc.uy = captured.uy() + shift;
+  rc.tau = captured.tau() + shift;
+  return rc;
+}
+
+// Where columns [x_begin, x_end) of a run, collided through rs, left their
+// populations (CapturedCells::collided_at), from slot first_slot on.
 template <class Real>
-void copy_captured(CapturedCells& captured, std::size_t slot, const RowCapture& rc,
-                   const RowSources<Real>& rs, int x, const Real* collided_base) {
-  for (int i = 0; i < kQ; ++i) captured.streamed(i)[slot] = rc.streamed[i][x];
-  for (int i = 0; i < kQ; ++i) captured.collided_at(i)[slot] = rs.dst[i] + x - collided_base;
-  captured.rho()[slot] = rc.rho[x];
-  captured.ux()[slot] = rc.ux[x];
-  captured.uy()[slot] = rc.uy[x];
-  captured.tau()[slot] = rc.tau[x];
+void record_collided_at(CapturedCells& captured, std::size_t first_slot, const RowSources<Real>& rs,
+                        int x_begin, int x_end, const Real* collided_base) {
+  for (int i = 0; i < kQ; ++i) {
+    std::int64_t* const at = captured.collided_at(i) + first_slot - x_begin;
+    const std::int64_t start = rs.dst[i] - collided_base;
+    for (int x = x_begin; x < x_end; ++x) at[x] = start + x;
+  }
+}
+
+// Columns [x_begin, x_end) of a scratch capture into slots from first_slot on.
+inline void copy_captured(CapturedCells& captured, std::size_t first_slot, const RowCapture& rc,
+                          int x_begin, int x_end) {
+  const RowCapture to = slot_capture(captured, {x_begin, x_end, first_slot});
+  for (int x = x_begin; x < x_end; ++x) {
+    for (int i = 0; i < kQ; ++i) to.streamed[i][x] = rc.streamed[i][x];
+    to.rho[x] = rc.rho[x];
+    to.ux[x] = rc.ux[x];
+    to.uy[x] = rc.uy[x];
+    to.tau[x] = rc.tau[x];
+  }
 }
 
 // The LES's relaxation time of cells [x_begin, x_end) into tau[x - x_begin]
@@ -234,47 +255,73 @@ void collide_interior(const RowSources<Real> rs, int x_begin, int x_end, const R
   }
 }
 
-// One row: the two seam columns (which wrap periodically), then the
-// unit-stride interior as one span. A row with captured cells stores every
-// column's state in its RowCapture on the way and hands out the captured ones.
+// Runs of captured cells closer than this many columns share one capture
+// span: each span boundary costs the vectorised loop a prologue and an
+// epilogue, and a dense bed has about 40 short runs per row.
+inline constexpr int kCaptureSpanGap = 16;
+
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
-RowSums collide_row(const LatticePass<Real>& pass, const KernelInputs<Real>& k, const RowCapture& capture,
-                    int y, const double* wall_ax) {
-  const int nx = pass.in->nx();
-  const RowRelaxation& row = k.rows[y];
-  RowSums sums;
-  for (int x : {0, nx - 1}) {
-    collide_interior<Real, kOp, kLes, kForce, kWallForce, kCapture>(
-        cell_pointers(pass, k.boundary, x, y), x, x + 1, row, k, wall_ax, capture, sums);
-  }
-  collide_interior<Real, kOp, kLes, kForce, kWallForce, kCapture>(row_sources(pass, k.boundary, y), 1,
-                                                                 nx - 1, row, k, wall_ax, capture, sums);
-  return sums;
+void collide_columns(const RowSources<Real>& rs, int x_begin, int x_end, const KernelInputs<Real>& k,
+                     int y, const double* wall_ax, const RowCapture& capture, RowSums& sums) {
+  if (x_end <= x_begin) return;
+  collide_interior<Real, kOp, kLes, kForce, kWallForce, kCapture>(rs, x_begin, x_end, k.rows[y], k, wall_ax,
+                                                                 capture, sums);
 }
 
+// One row: the two seam columns (which wrap periodically), then the
+// unit-stride interior. Without captured cells the interior is one span. With
+// them, only the capture spans (runs of captured cells, merged across gaps
+// under kCaptureSpanGap) store the captured state, the free columns between
+// them are collided as plain spans: a capture writes 13 values a cell beside
+// the 9 populations, which made a whole captured row cost twice a free one.
+// A span of one run captures straight into its slots; a merged span into the
+// thread's scratch, whose run columns are copied out after it.
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce>
 FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
                                    CapturedCells& captured, int y, const double* wall_ax) {
   const std::span<const CapturedCells::Run> runs = captured.row_runs(y);
+  const int nx = pass.in->nx();
   RowSums sums;
-  if (runs.empty()) {
-    sums = collide_row<Real, kOp, kLes, kForce, kWallForce, false>(pass, k, RowCapture{}, y, wall_ax);
-  } else {
-    const int nx = pass.in->nx();
-    const RowCapture capture = row_capture(nx);
-    sums = collide_row<Real, kOp, kLes, kForce, kWallForce, true>(pass, k, capture, y, wall_ax);
-    const RowSources<Real> rs = row_sources(pass, k.boundary, y);
-    for (const CapturedCells::Run& r : runs) {
-      for (int x = r.x_begin; x < r.x_end; ++x) {
-        const std::size_t slot = r.first_slot + (x - r.x_begin);
-        if (x == 0 || x == nx - 1) {
-          copy_captured(captured, slot, capture, cell_pointers(pass, k.boundary, x, y), x, k.collided_base);
-        } else {
-          copy_captured(captured, slot, capture, rs, x, k.collided_base);
-        }
-      }
+  for (int x : {0, nx - 1}) {
+    const RowSources<Real> cp = cell_pointers(pass, k.boundary, x, y);
+    const CapturedCells::Run* seam = nullptr;
+    for (const CapturedCells::Run& r : runs)
+      if (r.x_begin <= x && x < r.x_end) seam = &r;
+    if (seam == nullptr) {
+      collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(cp, x, x + 1, k, y, wall_ax, RowCapture{}, sums);
+    } else {
+      const std::size_t slot = seam->first_slot + (x - seam->x_begin);
+      collide_columns<Real, kOp, kLes, kForce, kWallForce, true>(
+          cp, x, x + 1, k, y, wall_ax, slot_capture(captured, {x, x + 1, slot}), sums);
+      record_collided_at(captured, slot, cp, x, x + 1, k.collided_base);
     }
   }
+  const RowSources<Real> rs = row_sources(pass, k.boundary, y);
+  const int interior_end = nx - 1;
+  int x = 1;
+  for (std::size_t first = 0; first < runs.size();) {
+    std::size_t last = first;
+    while (last + 1 < runs.size() && runs[last + 1].x_begin - runs[last].x_end < kCaptureSpanGap) ++last;
+    const int span_begin = std::max(runs[first].x_begin, 1);
+    const int span_end = std::min(runs[last].x_end, interior_end);
+    if (span_end > span_begin) {
+      collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, span_begin, k, y, wall_ax, RowCapture{}, sums);
+      const bool one_run = first == last;
+      const RowCapture capture = one_run ? slot_capture(captured, runs[first]) : row_capture(nx);
+      collide_columns<Real, kOp, kLes, kForce, kWallForce, true>(rs, span_begin, span_end, k, y, wall_ax,
+                                                                capture, sums);
+      for (std::size_t r = first; r <= last; ++r) {
+        const int run_begin = std::max(runs[r].x_begin, 1), run_end = std::min(runs[r].x_end, interior_end);
+        if (run_end <= run_begin) continue;
+        const std::size_t slot = runs[r].first_slot + (run_begin - runs[r].x_begin);
+        if (!one_run) copy_captured(captured, slot, capture, run_begin, run_end);
+        record_collided_at(captured, slot, rs, run_begin, run_end, k.collided_base);
+      }
+      x = span_end;
+    }
+    first = last + 1;
+  }
+  collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, interior_end, k, y, wall_ax, RowCapture{}, sums);
   return {sums.mass, sums.mx, sums.my, sums.max_u2};
 }
 
@@ -538,13 +585,29 @@ FluidStepTotals FluidSolver::step() {
   return totals;
 }
 
+// The kernel's own source pointers, so that the row vectorises like the
+// kernel: the wall model reads two rows each step.
 void FluidSolver::streamed_row_velocity_x(int y, std::vector<double>& ux) const {
   ux.resize(nx());
-  for (int x = 0; x < nx(); ++x) {
-    double f[kQ];
-    streamed_populations(x, y, f);
-    ux[x] = cell_moments(f, accel_x_, accel_y_).ux;
-  }
+  double* const out = ux.data();
+  with_lattice([&](const auto& lattice) {
+    using Field = std::remove_cvref_t<decltype(lattice)>;
+    using Real = std::remove_cvref_t<decltype(lattice.raw()[0])>;
+    // A pass that is only read from: out is never written through.
+    const LatticePass<Real> pass{streamed_in_place_ ? PassKind::kAaLocal : PassKind::kPull, &lattice,
+                                 const_cast<Field*>(&lattice)};
+    const auto velocity = [&](const RowSources<Real>& rs, int x_begin, int x_end) {
+#pragma omp simd
+      for (int x = x_begin; x < x_end; ++x) {
+        double f[kQ];
+        for (int i = 0; i < kQ; ++i) f[i] = load_population(rs.src[i][x], i);
+        out[x] = cell_moments(f, accel_x_, accel_y_).ux;
+      }
+    };
+    const int columns = lattice.nx();
+    for (int x : {0, columns - 1}) velocity(cell_pointers(pass, boundary_, x, y), x, x + 1);
+    velocity(row_sources(pass, boundary_, y), 1, columns - 1);
+  });
 }
 
 void FluidSolver::compute_macroscopic(MacroscopicFields& out) const {
