@@ -47,13 +47,16 @@ struct SolidTermInputs {
   const double* us_y;
 };
 
-// Blends the solid term into cell k's post-collision populations, element
-// collided_at[i][k] of `collided`, and returns the momentum it gave the fluid.
+// Blends the solid term into cell k's post-collision populations and returns
+// the momentum it gave the fluid. Population i of cell k is element
+// collided_at[i][k] of `collided`, or with kContiguous, element k of
+// run_out[i]: within a run whose populations lie side by side the loop then
+// loads and stores with unit stride instead of gathering and scattering.
 // Real is the fluid's storage type (lbm::load_population).
-template <class Real>
+template <class Real, bool kContiguous>
 inline void apply_solid_term(const SolidTermInputs& in, const double* const (&streamed)[lbm::kQ],
                              Real* collided, const std::int64_t* const (&collided_at)[lbm::kQ],
-                             long k, double& gained_x, double& gained_y) {
+                             Real* const (&run_out)[lbm::kQ], long k, double& gained_x, double& gained_y) {
   const double weight = in.weight[k];
   double gx = 0, gy = 0;
 #pragma GCC unroll 9
@@ -63,7 +66,7 @@ inline void apply_solid_term(const SolidTermInputs& in, const double* const (&st
     const double omega_s = f_o - f_i + lbm::equilibrium(i, in.rho[k], in.us_x[k], in.us_y[k]) -
                            lbm::equilibrium(o, in.rho[k], in.ux[k], in.uy[k]);
     // It already holds the fluid kernel's post-collision value of this cell.
-    Real& out = collided[collided_at[i][k]];
+    Real& out = kContiguous ? run_out[i][k] : collided[collided_at[i][k]];
     out = lbm::store_population<Real>(
         (1.0 - weight) * lbm::load_population(out, i) + weight * (f_i + omega_s), i);
     gx += weight * omega_s * lbm::kCx[i];
@@ -71,6 +74,28 @@ inline void apply_solid_term(const SolidTermInputs& in, const double* const (&st
   }
   gained_x = gx;
   gained_y = gy;
+}
+
+// The solid term over one run of captured cells (slots [begin, end)).
+template <class Real>
+void apply_solid_term_run(const SolidTermInputs& in, const double* const (&streamed)[lbm::kQ],
+                          Real* collided, const std::int64_t* const (&collided_at)[lbm::kQ], long begin,
+                          long end, double* gained_x, double* gained_y) {
+  bool contiguous = true;
+  Real* run_out[lbm::kQ];
+  for (int i = 0; i < lbm::kQ; ++i) {
+    contiguous = contiguous && collided_at[i][end - 1] - collided_at[i][begin] == end - 1 - begin;
+    run_out[i] = collided + collided_at[i][begin] - begin;
+  }
+  if (contiguous) {
+#pragma omp simd
+    for (long k = begin; k < end; ++k)
+      apply_solid_term<Real, true>(in, streamed, collided, collided_at, run_out, k, gained_x[k], gained_y[k]);
+  } else {
+#pragma omp simd
+    for (long k = begin; k < end; ++k)
+      apply_solid_term<Real, false>(in, streamed, collided, collided_at, run_out, k, gained_x[k], gained_y[k]);
+  }
 }
 
 enum BodyChange : char { kUnmoved = 0, kMovedWithinItsCells = 1, kCellsChanged = 2 };
@@ -266,26 +291,35 @@ void ImbCoupling::collide(lbm::FluidSolver& fluid, std::span<const SolidBody> bo
     // A fully covered cell has B = 1 under either weighting; elsewhere B
     // depends on the local (LES) relaxation time the kernel used.
     weight_[k] = eps < 1.0 ? imb_weight(parameters_.weighting, eps, captured.tau()[k]) : 1.0;
-    double us_x = 0, us_y = 0, covered = 0;
-    for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) {
-      const Cover& cover = covers_[c];
-      covered += cover.fraction;
-      if (cover.body == kStaticSolid) continue;  // at rest
+    const auto cover_velocity = [&](const Cover& cover, double& vx, double& vy) {
+      vx = vy = 0;
+      if (cover.body == kStaticSolid) return;  // at rest
       const SolidBody& b = bodies[cover.body];
-      double vx = b.vx, vy = b.vy;
+      vx = b.vx;
+      vy = b.vy;
       if (parameters_.solid_velocity == SolidVelocity::kWithRotation) {
         vx -= b.omega * cover.ry;
         vy += b.omega * cover.rx;
       }
-      us_x += cover.fraction * vx;
-      us_y += cover.fraction * vy;
+    };
+    // Most cells have one cover, whose velocity is the cell's: no mean to divide.
+    if (cell_starts_[k + 1] - cell_starts_[k] == 1) {
+      cover_velocity(covers_[cell_starts_[k]], solid_velocity_x_[k], solid_velocity_y_[k]);
+      continue;
+    }
+    double us_x = 0, us_y = 0, covered = 0;
+    for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) {
+      double vx, vy;
+      cover_velocity(covers_[c], vx, vy);
+      covered += covers_[c].fraction;
+      us_x += covers_[c].fraction * vx;
+      us_y += covers_[c].fraction * vy;
     }
     const double inv_covered = 1.0 / covered;
     solid_velocity_x_[k] = us_x * inv_covered;
     solid_velocity_y_[k] = us_y * inv_covered;
   }
-  // The solid term for all covered cells at once, from the kernel's capture
-  // (unit-stride over the cells, so it vectorizes like the kernel).
+  // The solid term for all covered cells at once, from the kernel's capture.
   const std::int64_t* const collided_at[kQ] = {
       captured.collided_at(0), captured.collided_at(1), captured.collided_at(2),
       captured.collided_at(3), captured.collided_at(4), captured.collided_at(5),
@@ -297,14 +331,18 @@ void ImbCoupling::collide(lbm::FluidSolver& fluid, std::span<const SolidBody> bo
                            solid_velocity_x_.data(), solid_velocity_y_.data()};
   double* const gained_x = exchange_x_.data();
   double* const gained_y = exchange_y_.data();
+  // Run by run: the runs' populations mostly lie side by side (the cells of a
+  // run are neighbours in a row); each cell's result is its own, so the
+  // schedule does not change it.
+  const std::span<const lbm::CapturedCells::Run> runs = captured.runs();
+  const long run_count = static_cast<long>(runs.size());
   const auto apply_all = [&](auto* const collided) {
     // One thread for small particle sets: a parallel region costs more there.
-    if (groups > 8192) {
-#pragma omp parallel for simd schedule(static)
-      for (long k = 0; k < groups; ++k) apply_solid_term(in, streamed, collided, collided_at, k, gained_x[k], gained_y[k]);
-    } else {
-#pragma omp simd
-      for (long k = 0; k < groups; ++k) apply_solid_term(in, streamed, collided, collided_at, k, gained_x[k], gained_y[k]);
+#pragma omp parallel for schedule(static) if (groups > 8192)
+    for (long r = 0; r < run_count; ++r) {
+      const long begin = static_cast<long>(runs[r].first_slot);
+      const long end = begin + (runs[r].x_end - runs[r].x_begin);
+      apply_solid_term_run(in, streamed, collided, collided_at, begin, end, gained_x, gained_y);
     }
   };
   if (fluid.precision() == lbm::PopulationPrecision::kFloat32) {
@@ -318,12 +356,14 @@ void ImbCoupling::collide(lbm::FluidSolver& fluid, std::span<const SolidBody> bo
   // runs and checkpoint restarts with any number of threads).
   loads.assign(bodies.size(), BodyLoad{});
   for (long k = 0; k < groups; ++k) {
+    const bool one_cover = cell_starts_[k + 1] - cell_starts_[k] == 1;
     double covered = 0;
-    for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) covered += covers_[c].fraction;
+    if (!one_cover)
+      for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) covered += covers_[c].fraction;
     for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) {
       const Cover& cover = covers_[c];
       if (cover.body == kStaticSolid) continue;  // the wall takes its load
-      const double share = cover.fraction / covered;
+      const double share = one_cover ? 1.0 : cover.fraction / covered;
       const double fx = -exchange_x_[k] * share, fy = -exchange_y_[k] * share;
       BodyLoad& load = loads[cover.body];
       load.fx += fx;

@@ -27,6 +27,8 @@ class CapturedCells {
 
   std::size_t size() const { return cells_.size(); }
   std::span<const std::uint32_t> cells() const { return cells_; }
+  // Every row's runs, row by row.
+  std::span<const Run> runs() const { return runs_; }
   std::span<const Run> row_runs(int y) const {
     return {runs_.data() + row_first_run_[y], runs_.data() + row_first_run_[y + 1]};
   }
