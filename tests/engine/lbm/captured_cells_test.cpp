@@ -1,6 +1,8 @@
 // Captured cells in a dense bed's pattern (many short covered runs per row, the seam columns
-// among them, rows with none): the kernel collides each row as one span and hands out the
-// captured cells' state from it. Capturing must change no collided bit, and what it hands out
+// among them, rows with none) and in a sparse one (gaps of up to 40 columns, so that some runs
+// are capture spans of their own, written straight into their slots, and others share a span
+// across a gap under the kernel's 16 columns): the kernel hands out the captured cells' state
+// from the spans it collides them in. Capturing must change no collided bit, and what it hands out
 // must be exactly the state the cell collided from (streamed populations, moments, slots of the
 // collided populations), for both streaming schemes and with forcing, LES and the regularized
 // operator. Exact equality: the same arithmetic on the same inputs.
@@ -15,7 +17,8 @@
 namespace pf::lbm {
 namespace {
 
-void expect_capture_is_exact(StreamingScheme streaming, int steps) {
+// max_gap: the widest gap between runs; min_share: captured cells are at least 1/min_share of all.
+void expect_capture_is_exact(StreamingScheme streaming, int steps, int max_gap, int min_share) {
   const int nx = 97, ny = 9;
   const double ax = 3e-6, ay = -1e-6;
   CollisionParameters p;
@@ -36,10 +39,10 @@ void expect_capture_is_exact(StreamingScheme streaming, int steps) {
   }
   plain.restore_post_collision_populations(state);
   capturing.restore_post_collision_populations(state);
-  // Runs of 1-7 cells with gaps of 1-5, from column 0 in some rows, to column nx - 1 in
-  // others; row 4 has none.
+  // Runs of 1-7 cells with gaps of 1 to max_gap, from column 0 in some rows, to column nx - 1
+  // in others; row 4 has none.
   std::vector<std::uint32_t> captured;
-  std::uniform_int_distribution<int> run(1, 7), gap(1, 5);
+  std::uniform_int_distribution<int> run(1, 7), gap(1, max_gap);
   for (int y = 0; y < ny; ++y) {
     if (y == 4) continue;
     for (int x = y % 2 == 0 ? 0 : gap(rng); x < nx; x += gap(rng)) {
@@ -47,7 +50,7 @@ void expect_capture_is_exact(StreamingScheme streaming, int steps) {
         captured.push_back(static_cast<std::uint32_t>(y * nx + x));
     }
   }
-  ASSERT_GT(captured.size(), cells / 3);
+  ASSERT_GT(captured.size(), cells / min_share);
   capturing.set_captured_cells(captured);
   for (int step = 0; step < steps; ++step) {
     std::vector<double> streamed(kQ * captured.size());
@@ -80,8 +83,10 @@ void expect_capture_is_exact(StreamingScheme streaming, int steps) {
   }
 }
 
-TEST(CapturedCells, ShortRunsAreCapturedExactlyAa) { expect_capture_is_exact(StreamingScheme::kAa, 3); }
-TEST(CapturedCells, ShortRunsAreCapturedExactlyPull) { expect_capture_is_exact(StreamingScheme::kPull, 2); }
+TEST(CapturedCells, ShortRunsAreCapturedExactlyAa) { expect_capture_is_exact(StreamingScheme::kAa, 3, 5, 3); }
+TEST(CapturedCells, ShortRunsAreCapturedExactlyPull) { expect_capture_is_exact(StreamingScheme::kPull, 2, 5, 3); }
+TEST(CapturedCells, SparseRunsAreCapturedExactlyAa) { expect_capture_is_exact(StreamingScheme::kAa, 3, 40, 12); }
+TEST(CapturedCells, SparseRunsAreCapturedExactlyPull) { expect_capture_is_exact(StreamingScheme::kPull, 2, 40, 12); }
 
 }  // namespace
 }  // namespace pf::lbm
