@@ -1,6 +1,8 @@
 // Immersed moving boundary coupling (see imb_coupling.hpp).
 #include "engine/imb/imb_coupling.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -76,26 +78,37 @@ inline void apply_solid_term(const SolidTermInputs& in, const double* const (&st
   gained_y = gy;
 }
 
-// The solid term over one run of captured cells (slots [begin, end)).
+// Runs shorter than this are blended by the indexed loop, batched with their
+// neighbours: a dense bed's runs of a few cells would cost the unit-stride
+// loop more in prologues and epilogues than it saves on the gathers.
+inline constexpr long kContiguousRunMin = 16;
+
+// The solid term over the captured cells' slots [begin, end), through collided_at.
 template <class Real>
-void apply_solid_term_run(const SolidTermInputs& in, const double* const (&streamed)[lbm::kQ],
-                          Real* collided, const std::int64_t* const (&collided_at)[lbm::kQ], long begin,
-                          long end, double* gained_x, double* gained_y) {
-  bool contiguous = true;
+void apply_solid_term_indexed(const SolidTermInputs& in, const double* const (&streamed)[lbm::kQ],
+                              Real* collided, const std::int64_t* const (&collided_at)[lbm::kQ],
+                              long begin, long end, double* gained_x, double* gained_y) {
+  Real* const unused[lbm::kQ] = {};
+#pragma omp simd
+  for (long k = begin; k < end; ++k)
+    apply_solid_term<Real, false>(in, streamed, collided, collided_at, unused, k, gained_x[k], gained_y[k]);
+}
+
+// The same over one run's slots [begin, end) if its collided populations lie
+// side by side (returns false and does nothing otherwise).
+template <class Real>
+bool apply_solid_term_contiguous(const SolidTermInputs& in, const double* const (&streamed)[lbm::kQ],
+                                 Real* collided, const std::int64_t* const (&collided_at)[lbm::kQ],
+                                 long begin, long end, double* gained_x, double* gained_y) {
   Real* run_out[lbm::kQ];
   for (int i = 0; i < lbm::kQ; ++i) {
-    contiguous = contiguous && collided_at[i][end - 1] - collided_at[i][begin] == end - 1 - begin;
+    if (collided_at[i][end - 1] - collided_at[i][begin] != end - 1 - begin) return false;
     run_out[i] = collided + collided_at[i][begin] - begin;
   }
-  if (contiguous) {
 #pragma omp simd
-    for (long k = begin; k < end; ++k)
-      apply_solid_term<Real, true>(in, streamed, collided, collided_at, run_out, k, gained_x[k], gained_y[k]);
-  } else {
-#pragma omp simd
-    for (long k = begin; k < end; ++k)
-      apply_solid_term<Real, false>(in, streamed, collided, collided_at, run_out, k, gained_x[k], gained_y[k]);
-  }
+  for (long k = begin; k < end; ++k)
+    apply_solid_term<Real, true>(in, streamed, collided, collided_at, run_out, k, gained_x[k], gained_y[k]);
+  return true;
 }
 
 enum BodyChange : char { kUnmoved = 0, kMovedWithinItsCells = 1, kCellsChanged = 2 };
@@ -331,18 +344,32 @@ void ImbCoupling::collide(lbm::FluidSolver& fluid, std::span<const SolidBody> bo
                            solid_velocity_x_.data(), solid_velocity_y_.data()};
   double* const gained_x = exchange_x_.data();
   double* const gained_y = exchange_y_.data();
-  // Run by run: the runs' populations mostly lie side by side (the cells of a
-  // run are neighbours in a row); each cell's result is its own, so the
-  // schedule does not change it.
+  // Long runs whose populations lie side by side with unit stride, the rest
+  // batched into indexed loops over consecutive slots. Each cell's result is
+  // its own, so neither the batching nor the schedule changes it.
   const std::span<const lbm::CapturedCells::Run> runs = captured.runs();
   const long run_count = static_cast<long>(runs.size());
   const auto apply_all = [&](auto* const collided) {
     // One thread for small particle sets: a parallel region costs more there.
-#pragma omp parallel for schedule(static) if (groups > 8192)
-    for (long r = 0; r < run_count; ++r) {
-      const long begin = static_cast<long>(runs[r].first_slot);
-      const long end = begin + (runs[r].x_end - runs[r].x_begin);
-      apply_solid_term_run(in, streamed, collided, collided_at, begin, end, gained_x, gained_y);
+#pragma omp parallel if (groups > 8192)
+    {
+      // Each thread takes a block of runs and batches within it.
+      const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
+      const long first = run_count * thread / threads, last = run_count * (thread + 1) / threads;
+      long pending = first < last ? static_cast<long>(runs[first].first_slot) : 0;
+      for (long r = first; r < last; ++r) {
+        const long begin = static_cast<long>(runs[r].first_slot);
+        const long end = begin + (runs[r].x_end - runs[r].x_begin);
+        if (end - begin < kContiguousRunMin) continue;
+        apply_solid_term_indexed(in, streamed, collided, collided_at, pending, begin, gained_x, gained_y);
+        if (!apply_solid_term_contiguous(in, streamed, collided, collided_at, begin, end, gained_x, gained_y))
+          apply_solid_term_indexed(in, streamed, collided, collided_at, begin, end, gained_x, gained_y);
+        pending = end;
+      }
+      const long block_end =
+          first < last ? static_cast<long>(runs[last - 1].first_slot) + (runs[last - 1].x_end - runs[last - 1].x_begin)
+                       : pending;
+      apply_solid_term_indexed(in, streamed, collided, collided_at, pending, block_end, gained_x, gained_y);
     }
   };
   if (fluid.precision() == lbm::PopulationPrecision::kFloat32) {
