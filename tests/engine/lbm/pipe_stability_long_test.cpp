@@ -143,5 +143,17 @@ INSTANTIATE_TEST_SUITE_P(
                       PipeStabilityCase{CollisionOperator::kRegularized, 0.10, 3.0}),
     case_name);
 
+// The same operators at the finer dx = 1 mm.
+INSTANTIATE_TEST_SUITE_P(
+    OperatorsAndConstantsFine, PipeStabilityTable,
+    ::testing::Values(PipeStabilityCase{CollisionOperator::kBgk, 0.0, 1.0, 1e-3},
+                      PipeStabilityCase{CollisionOperator::kBgk, 0.14, 1.0, 1e-3},
+                      PipeStabilityCase{CollisionOperator::kBgk, 0.14, 2.0, 1e-3},
+                      PipeStabilityCase{CollisionOperator::kBgk, 0.14, 3.0, 1e-3},
+                      PipeStabilityCase{CollisionOperator::kRegularized, 0.10, 1.0, 1e-3},
+                      PipeStabilityCase{CollisionOperator::kRegularized, 0.10, 2.0, 1e-3},
+                      PipeStabilityCase{CollisionOperator::kRegularized, 0.10, 3.0, 1e-3}),
+    case_name);
+
 }  // namespace
 }  // namespace pf::lbm
