@@ -486,8 +486,23 @@ struct FrameRenderer::Impl {
     colour->SetName("colour");
     colour->SetNumberOfComponents(3);
     const double ring_m = kOutlinePx / pixels_per_m;
+    // A 3D frame projects spheres in front of and behind the plane onto it: the nearer one
+    // (larger z_m) must cover the farther one and its ring, whatever order they come in. Each
+    // distinct z_m gets its own depth level between the outline and disk layers, the disk half a
+    // level above its own ring; particles at the same z_m (every 2D disk) share one level, so a
+    // 2D frame draws as before.
+    std::vector<double> depths;
+    depths.reserve(f.particles.size());
+    for (const ParticleGlyph& p : f.particles) depths.push_back(p.z_m);
+    std::ranges::sort(depths);
+    depths.erase(std::unique(depths.begin(), depths.end()), depths.end());
+    const double level = (kZDisk - kZOutline) / static_cast<double>(depths.size() + 1);
+    const auto depth_of = [&](double z_m) {
+      return level * static_cast<double>(std::ranges::lower_bound(depths, z_m) - depths.begin());
+    };
+    double z = 0;
     auto add = [&](double x, double y, double r, const Rgb& c) {
-      pts->InsertNextPoint(x, y, 0);
+      pts->InsertNextPoint(x, y, z);
       radius->InsertNextValue(float(r));
       outline->InsertNextValue(float(r + ring_m));
       colour->InsertNextTuple3(std::lround(255 * c[0]), std::lround(255 * c[1]), std::lround(255 * c[2]));
@@ -498,6 +513,7 @@ struct FrameRenderer::Impl {
     for (const ParticleGlyph& p : f.particles) {
       const Rgb c = particle_colours.colour(p);
       particle_rgb.push_back(c);
+      z = depth_of(p.z_m);
       add(p.x_m, p.y_m, p.radius_m, c);
       // Periodic images of disks that cross the seam at x = 0 or x = L.
       if (p.x_m - p.radius_m - ring_m < 0) add(p.x_m + L, p.y_m, p.radius_m, c);
@@ -509,7 +525,7 @@ struct FrameRenderer::Impl {
     particles->GetPointData()->AddArray(outline);
     particles->GetPointData()->AddArray(colour);
     particles->Modified();
-    disk_actor->SetPosition(0, 0, kZDisk);
+    disk_actor->SetPosition(0, 0, kZOutline + 0.5 * level);
     outline_actor->SetPosition(0, 0, kZOutline);
     const bool any = pts->GetNumberOfPoints() > 0;
     disk_actor->SetVisibility(any);

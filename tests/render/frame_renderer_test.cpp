@@ -55,6 +55,30 @@ TEST(FrameRenderer, DiskCrossingTheSeamAppearsOnBothSides) {
   EXPECT_EQ(colour_at(img, renderer.to_pixel(0.002, p.y_m)), expected);  // the periodic image
 }
 
+// A 3D mid-plane frame projects spheres from in front of and behind the plane: where two
+// overlap, the nearer one (larger z_m, towards the viewer) is the one seen, in either list order.
+TEST(FrameRenderer, NearerSphereCoversTheFartherOne) {
+  TestPattern pattern;
+  ASSERT_GE(pattern.frame.particles.size(), 2u);
+  ParticleGlyph back = pattern.frame.particles[0], front = back;
+  back.saltation_order = 1;
+  back.z_m = -0.02;
+  front.saltation_order = 2;
+  front.z_m = 0.01;
+  front.x_m = back.x_m + back.radius_m;  // their overlap is the lens between the two centres
+  const double inside_both = back.x_m + 0.6 * back.radius_m;
+  for (const bool front_first : {true, false}) {
+    FrameData frame = pattern.frame;
+    frame.particles = front_first ? std::vector{front, back} : std::vector{back, front};
+    FrameRenderer renderer;
+    const Image img = renderer.render(frame);
+    EXPECT_EQ(colour_at(img, renderer.to_pixel(inside_both, back.y_m)), bytes(saltation_colour(2)))
+        << (front_first ? "front listed first" : "back listed first");
+    EXPECT_EQ(colour_at(img, renderer.to_pixel(back.x_m - 0.5 * back.radius_m, back.y_m)),
+              bytes(saltation_colour(1)));
+  }
+}
+
 TEST(FrameRenderer, FixedRangeFollowsFlowVelocityUnlessGiven) {
   TestPattern pattern;
   FrameRenderer by_flow;

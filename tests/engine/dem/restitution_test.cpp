@@ -77,8 +77,9 @@ TEST_P(WallRestitution, HeadOnPairMatchesSetCoefficient) {
 INSTANTIATE_TEST_SUITE_P(Coefficients, WallRestitution, ::testing::Values(0.3, 0.6, 0.9));
 
 // Why the substep is 1/20 of the contact period (bench/README.md): the worst
-// restitution error over the onset phases at 1/20 and at 1/10, disk-wall
-// and disk-disk, for the three coefficients. Only 1/20 must hold the 2% bound.
+// restitution error of a disk striking a wall over twelve onset phases, at
+// 1/20 and at 1/10, for the three coefficients (the disk-disk contact has the
+// same stiffest mode per effective mass). Only 1/20 must hold the 2% bound.
 TEST(SubstepLength, RestitutionErrorAtATwentiethAndATenthOfTheContactPeriod) {
   for (const double fraction : {1.0 / 20, 1.0 / 10}) {
     for (const double e : {0.3, 0.6, 0.9}) {

@@ -35,6 +35,8 @@ struct PipeStabilityCase {
   // for the same cost per plane ratio; the instability is a local one, of the near-wall cells).
   double dx_m = kDx;
   PopulationPrecision precision = PopulationPrecision::kFloat64;
+  // The run's length; the 2D table's 1 s is 50 000 steps at dx = 2 mm.
+  int steps = kSteps;
 };
 
 // The largest max|u| / U_max over the run (1e9 for a NaN or a runaway), and the step it ended.
@@ -63,7 +65,7 @@ StabilityOutcome run_case(const PipeStabilityCase& c) {
   pipe_power_law_fields(profile, solver, m);
   solver.initialize_equilibrium(m.rho, m.ux, m.uy, m.uz);
   StabilityOutcome out;
-  for (int s = 0; s < kSteps; ++s) {
+  for (int s = 0; s < c.steps; ++s) {
     const double ratio = std::sqrt(solver.step().max_speed2) / profile.centreline_velocity;
     out.steps = s + 1;
     if (!(ratio < 2.0)) {
@@ -81,7 +83,8 @@ std::string case_name(const ::testing::TestParamInfo<PipeStabilityCase>& info) {
          std::to_string(static_cast<int>(std::lround(c.cs * 100))) + "V" +
          std::to_string(static_cast<int>(std::lround(c.velocity_m_s * 10))) +
          (c.dx_m == kDx ? "" : "Dx" + std::to_string(static_cast<int>(std::lround(c.dx_m * 1e4)))) +
-         (c.precision == PopulationPrecision::kFloat32 ? "Float32" : "");
+         (c.precision == PopulationPrecision::kFloat32 ? "Float32" : "") +
+         (c.steps == kSteps ? "" : "Steps" + std::to_string(c.steps));
 }
 
 void report(const PipeStabilityCase& c, const StabilityOutcome& o) {
@@ -138,6 +141,9 @@ INSTANTIATE_TEST_SUITE_P(
                       PipeStabilityCase{CollisionOperator::kBgk, 0.14, 1.0},
                       PipeStabilityCase{CollisionOperator::kBgk, 0.14, 2.0},
                       PipeStabilityCase{CollisionOperator::kBgk, 0.14, 3.0},
+                      PipeStabilityCase{CollisionOperator::kBgk, 0.20, 1.0},
+                      PipeStabilityCase{CollisionOperator::kBgk, 0.20, 2.0},
+                      PipeStabilityCase{CollisionOperator::kBgk, 0.20, 3.0},
                       PipeStabilityCase{CollisionOperator::kRegularized, 0.10, 1.0},
                       PipeStabilityCase{CollisionOperator::kRegularized, 0.10, 2.0},
                       PipeStabilityCase{CollisionOperator::kRegularized, 0.10, 3.0}),
@@ -150,9 +156,25 @@ INSTANTIATE_TEST_SUITE_P(
                       PipeStabilityCase{CollisionOperator::kBgk, 0.14, 1.0, 1e-3},
                       PipeStabilityCase{CollisionOperator::kBgk, 0.14, 2.0, 1e-3},
                       PipeStabilityCase{CollisionOperator::kBgk, 0.14, 3.0, 1e-3},
+                      PipeStabilityCase{CollisionOperator::kBgk, 0.20, 1.0, 1e-3},
+                      PipeStabilityCase{CollisionOperator::kBgk, 0.20, 2.0, 1e-3},
+                      PipeStabilityCase{CollisionOperator::kBgk, 0.20, 3.0, 1e-3},
                       PipeStabilityCase{CollisionOperator::kRegularized, 0.10, 1.0, 1e-3},
                       PipeStabilityCase{CollisionOperator::kRegularized, 0.10, 2.0, 1e-3},
                       PipeStabilityCase{CollisionOperator::kRegularized, 0.10, 3.0, 1e-3}),
+    case_name);
+
+// The 2D table's run length, 1 s (50 000 steps at dx = 2 mm), for the default operator: 2D's
+// BGK blow-up came only at step 22 113, so a 5000-step run might miss a late one.
+constexpr int kOneSecondSteps = 50000;
+INSTANTIATE_TEST_SUITE_P(
+    OneSecond, PipeStabilityTable,
+    ::testing::Values(PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 1.0, kDx,
+                                        PopulationPrecision::kFloat64, kOneSecondSteps},
+                      PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 2.0, kDx,
+                                        PopulationPrecision::kFloat64, kOneSecondSteps},
+                      PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 3.0, kDx,
+                                        PopulationPrecision::kFloat64, kOneSecondSteps}),
     case_name);
 
 }  // namespace
