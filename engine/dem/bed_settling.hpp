@@ -14,7 +14,10 @@ namespace pf::dem {
 
 struct SettlingOptions {
   double rest_speed_m_s = 1e-6;   // at rest: no disk faster than this
-  double max_time_s = 0.05;       // give up after this much DEM time
+  // Give up after this much DEM time. The cap only guards against a bed that never rests, and
+  // settling costs the DEM alone: of the dense-bed study's beds, the softest (300 beads,
+  // k = 8.3e4 N/m) rests after 0.168 s, the 454 beads of 5-8 mm after 0.567 s.
+  double max_time_s = 1.0;
   double check_interval_s = 1e-4; // speeds are checked this often
 };
 
