@@ -6,6 +6,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "app/particle_free_scene.hpp"
 #include "app/scene_loader.hpp"
 #include "engine/perf/fluid_benchmark.hpp"
 #include "engine/sim/simulation.hpp"
@@ -66,11 +67,7 @@ nlohmann::json bench_bed(const std::string& scene_path, int beads, long steps) {
   for (int p = 0; p < static_cast<int>(sim::Phase::kCount); ++p)
     shares[std::string(sim::kPhaseNames[p])] = coupled_steps.phase_s[p] / timed;
 
-  sim::SimulationConfig water = config;
-  water.particles.count = 0;
-  water.particles.bed.bed_height_m.reset();
-  water.particles.bed.solid_fraction.reset();
-  sim::Simulation fluid_only(water);
+  sim::Simulation fluid_only(without_particles(config));
   const double fluid_s = time_steps(fluid_only, steps).cpu_s_per_step;
 
   return {{"kernel", "dense_bed"},

@@ -13,6 +13,7 @@
 
 #include "app/bed_bench.hpp"
 #include "app/drawing.hpp"
+#include "app/particle_free_scene.hpp"
 #include "app/scene_error.hpp"
 #include "app/scene_loader.hpp"
 #include "engine/perf/dem_benchmark.hpp"
@@ -68,12 +69,27 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
   omp_set_num_threads(threads);
   const Scene scene = load_scene(request.coupled_scene);
   sim::Simulation simulation(scene.simulation);
+  // The same scene without its particles (the same wall model, pump and end walls): what the
+  // particles themselves cost, in the same run. The two are timed in alternating rounds, so
+  // that a change of the machine's load falls on both.
+  sim::Simulation particle_free(without_particles(scene.simulation));
   simulation.step();
-  const auto start = std::chrono::steady_clock::now();
-  for (long s = 0; s < request.coupled_steps; ++s) simulation.step();
-  const double seconds = seconds_since(start);
+  particle_free.step();
+  constexpr long kRounds = 4;
+  double seconds = 0, particle_free_seconds = 0;
+  for (long round = 0; round < kRounds; ++round) {
+    const long steps = request.coupled_steps * (round + 1) / kRounds - request.coupled_steps * round / kRounds;
+    const auto start = std::chrono::steady_clock::now();
+    for (long s = 0; s < steps; ++s) simulation.step();
+    seconds += seconds_since(start);
+    const auto free_start = std::chrono::steady_clock::now();
+    for (long s = 0; s < steps; ++s) particle_free.step();
+    particle_free_seconds += seconds_since(free_start);
+  }
   const double cells = static_cast<double>(simulation.nx()) * simulation.ny();
-  nlohmann::json phases, phase_us;
+  const double coupled_mlups = 1e-6 * cells * request.coupled_steps / seconds;
+  const double particle_free_mlups = 1e-6 * cells * request.coupled_steps / particle_free_seconds;
+  nlohmann::json phases, phase_us, particle_free_phase_us;
   double timed = 0;
   for (int p = 0; p < static_cast<int>(sim::Phase::kCount); ++p)
     timed += simulation.timers().seconds(static_cast<sim::Phase>(p));
@@ -83,6 +99,9 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
     const double phase_s = simulation.timers().seconds(static_cast<sim::Phase>(p));
     phases[std::string(sim::kPhaseNames[p])] = phase_s / timed;
     phase_us[std::string(sim::kPhaseNames[p])] = 1e6 * phase_s / timed_steps;
+    particle_free_phase_us[std::string(sim::kPhaseNames[p])] =
+        1e6 * particle_free.timers().seconds(static_cast<sim::Phase>(p)) /
+        static_cast<double>(particle_free.step_count());
   }
   // The fluid kernel alone on the same lattice with the scene's collision, in
   // the same minute: the coupled step's goal is a fraction of it.
@@ -113,11 +132,15 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
       {"threads", threads},
       {"particles", simulation.particles() ? simulation.particles()->disks().size() : 0},
       {"dem_substeps_per_step", simulation.dem_substeps()},
-      {"mlups", 1e-6 * cells * request.coupled_steps / seconds},
+      {"mlups", coupled_mlups},
       {"fluid_kernel_mlups", fluid_alone.mlups},
-      {"fraction_of_fluid_kernel", 1e-6 * cells * request.coupled_steps / seconds / fluid_alone.mlups},
+      {"fraction_of_fluid_kernel", coupled_mlups / fluid_alone.mlups},
+      {"particle_free_mlups", particle_free_mlups},
+      {"fraction_of_particle_free", coupled_mlups / particle_free_mlups},
+      {"particle_free_fraction_of_fluid_kernel", particle_free_mlups / fluid_alone.mlups},
       {"phase_share", phases},
-      {"phase_us_per_step", phase_us}};
+      {"phase_us_per_step", phase_us},
+      {"particle_free_phase_us_per_step", particle_free_phase_us}};
   if (frame_cost) {
     const double frame_s = frame_cost->render_s + frame_cost->png_s + frame_cost->encode_s;
     result.update(nlohmann::json{{"frame_width", scene.output.render.width},
@@ -356,12 +379,16 @@ int bench_command(const BenchRequest& request) {
         if (request.json) continue;
         fmt::print(
             "coupled {} ({}x{}, {} particles, {} DEM substeps/step), {} threads: {:.1f} MLUPS "
-            "({:.2f} of the fluid kernel's {:.1f}); "
+            "({:.2f} of the fluid kernel's {:.1f}; {:.2f} of the scene without particles, {:.1f} "
+            "MLUPS, which is {:.2f} of the fluid kernel); "
             "share fluid {:.0f}%, coupling {:.0f}%, map {:.0f}%, DEM {:.0f}%\n",
             c["scene"].get<std::string>(), c["nx"].get<int>(), c["ny"].get<int>(),
             c["particles"].get<int>(), c["dem_substeps_per_step"].get<int>(), t,
             c["mlups"].get<double>(), c["fraction_of_fluid_kernel"].get<double>(),
-            c["fluid_kernel_mlups"].get<double>(), 100 * c["phase_share"]["fluid"].get<double>(),
+            c["fluid_kernel_mlups"].get<double>(), c["fraction_of_particle_free"].get<double>(),
+            c["particle_free_mlups"].get<double>(),
+            c["particle_free_fraction_of_fluid_kernel"].get<double>(),
+            100 * c["phase_share"]["fluid"].get<double>(),
             100 * c["phase_share"]["coupling"].get<double>(),
             100 * c["phase_share"]["map_particles"].get<double>(),
             100 * c["phase_share"]["dem"].get<double>());

@@ -51,6 +51,40 @@ TEST(CliBench, BedBeadsScaleThePipeAndCompareWithTheFluidOnlyStep) {
   }
 }
 
+// The validation-like coupled row: a wall-modelled channel with three beads, and the same scene
+// without them timed in the same run (issue 11: the particles' own cost beside the issue's ratio).
+constexpr const char* kSmallCoupled = R"(name: small-coupled
+pipe: {length_m: 0.06, diameter_m: 0.03}
+fluid: {wall_model: mixing_length}
+initial_flow: {velocity_m_s: 0.5}
+particles: {count: 3, diameter_m: 0.006, first_x_m: 0.01}
+output: {interval_s: 0.01, width: 160, height: 80}
+)";
+
+TEST(CliBench, CoupledRowComparesWithTheSceneWithoutParticles) {
+  const std::string scene = write_temp_file("bench_coupled.yaml", kSmallCoupled);
+  const auto r = run_pipeflow("bench --size 8x4 --threads 1 --seconds 0.001 --pipe 0 --dem-disks 0 "
+                              "--json --coupled-steps 8 --coupled " + scene);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = nlohmann::json::parse(r.output.substr(r.output.find('[')));
+  const nlohmann::json* coupled = nullptr;
+  for (const auto& row : rows)
+    if (row["kernel"] == "coupled") coupled = &row;
+  ASSERT_NE(coupled, nullptr) << r.output;
+  const nlohmann::json& c = *coupled;
+  EXPECT_EQ(c["particles"], 3);
+  const double mlups = c["mlups"].get<double>(), free_mlups = c["particle_free_mlups"].get<double>();
+  ASSERT_GT(free_mlups, 0.0);
+  // The two ratios are of the same measurements (round-off only).
+  EXPECT_NEAR(c["fraction_of_particle_free"].get<double>(), mlups / free_mlups, 1e-12 * mlups / free_mlups);
+  EXPECT_NEAR(c["particle_free_fraction_of_fluid_kernel"].get<double>(),
+              free_mlups / c["fluid_kernel_mlups"].get<double>(), 1e-12 * free_mlups);
+  // The scene without particles has no particle phases, but the same fluid phase.
+  EXPECT_EQ(c["particle_free_phase_us_per_step"]["map_particles"].get<double>(), 0.0);
+  EXPECT_EQ(c["particle_free_phase_us_per_step"]["coupling"].get<double>(), 0.0);
+  EXPECT_GT(c["particle_free_phase_us_per_step"]["fluid"].get<double>(), 0.0);
+}
+
 TEST(CliBench, BedBeadsNeedABedScene) {
   const std::string scene =
       write_temp_file("bench_not_bed.yaml", "particles: {count: 3, diameter_m: 0.02}\n");
