@@ -145,8 +145,11 @@ void ImbCoupling::trace_body(const SolidBody& body, int index, std::vector<Cover
   const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor(body.y + body.radius)));
   if (j1 < j0) return;
   const CircleQuadrants quadrants(body.radius);
-  std::vector<CircleQuadrants::VerticalLine> columns(i1 - i0 + 2);
-  std::vector<CircleQuadrants::HorizontalLine> rows(j1 - j0 + 2);
+  // The calling thread's grid lines: a bed traces hundreds of bodies a step.
+  thread_local std::vector<CircleQuadrants::VerticalLine> columns;
+  thread_local std::vector<CircleQuadrants::HorizontalLine> rows;
+  columns.resize(i1 - i0 + 2);
+  rows.resize(j1 - j0 + 2);
   for (int i = i0; i <= i1 + 1; ++i) columns[i - i0] = quadrants.vertical(i - body.x);
   for (int j = j0; j <= j1 + 1; ++j) rows[j - j0] = quadrants.horizontal(j - body.y);
   for (int j = j0; j <= j1; ++j) {
@@ -183,11 +186,12 @@ void ImbCoupling::map(std::span<const SolidBody> bodies) {
     g.radius = body.radius;
     g.mapped = true;
   }
-  const bool rebuild =
-      new_set || static_changed_ || std::find(cells_changed_.begin(), cells_changed_.end(), kCellsChanged) !=
-                     cells_changed_.end();
-  if (rebuild) {
+  if (new_set || static_changed_) {
     merge_covers();
+    return;
+  }
+  if (std::find(cells_changed_.begin(), cells_changed_.end(), kCellsChanged) != cells_changed_.end()) {
+    remerge_changed_bodies();
     return;
   }
   bool moved = false;
@@ -237,6 +241,53 @@ void ImbCoupling::merge_covers() {
                      [nx](const Cover& c) { return c.cell % nx; }, bucket_offsets_);
   stable_bucket_sort(sorted_by_column_, covers_, ny_, [nx](const Cover& c) { return c.cell / nx; },
                      bucket_offsets_);
+  index_merged_covers();
+}
+
+namespace {
+
+// The order merge_covers() leaves covers in: by cell, then by body (the static solid's -1
+// first), then in the body's own tracing order. It is a total order on one map's covers.
+template <class Cover>
+bool merged_before(const Cover& a, const Cover& b) {
+  if (a.cell != b.cell) return a.cell < b.cell;
+  if (a.body != b.body) return a.body < b.body;
+  return a.index_in_body < b.index_in_body;
+}
+
+}  // namespace
+
+// A bed's bodies cross cell boundaries a few at a time: their fresh covers, sorted, are merged
+// into the kept ones in one linear pass, instead of re-sorting every body's covers. The order
+// is merge_covers()'s exactly, so the loads summed in that order are the same bits.
+void ImbCoupling::remerge_changed_bodies() {
+  fresh_covers_.clear();
+  for (std::size_t b = 0; b < geometry_.size(); ++b) {
+    const BodyGeometry& g = geometry_[b];
+    if (cells_changed_[b] == kCellsChanged) {
+      fresh_covers_.insert(fresh_covers_.end(), g.covers.begin(), g.covers.end());
+    } else if (cells_changed_[b] == kMovedWithinItsCells) {
+      for (std::size_t j = 0; j < g.covers.size(); ++j) covers_[g.merged_at[j]] = g.covers[j];
+    }
+  }
+  std::sort(fresh_covers_.begin(), fresh_covers_.end(), merged_before<Cover>);
+  for (std::uint32_t c : cells_) solid_fraction_[c] = 0.0;
+  const auto kept = [this](const Cover& c) {
+    return c.body == kStaticSolid || cells_changed_[c.body] != kCellsChanged;
+  };
+  remerged_.clear();
+  auto fresh = fresh_covers_.cbegin();
+  for (const Cover& old : covers_) {
+    if (!kept(old)) continue;
+    for (; fresh != fresh_covers_.cend() && merged_before(*fresh, old); ++fresh) remerged_.push_back(*fresh);
+    remerged_.push_back(old);
+  }
+  remerged_.insert(remerged_.end(), fresh, fresh_covers_.cend());
+  covers_.swap(remerged_);
+  index_merged_covers();
+}
+
+void ImbCoupling::index_merged_covers() {
   for (BodyGeometry& g : geometry_) g.merged_at.resize(g.covers.size());
   cell_starts_.clear();
   cells_.clear();

@@ -117,6 +117,11 @@ class ImbCoupling {
 
   void trace_body(const SolidBody& body, int index, std::vector<Cover>& covers) const;
   void merge_covers();
+  // Replaces the covers of the bodies flagged kCellsChanged in cells_changed_ by their fresh
+  // ones, leaving every other body's in place: the result merge_covers() would give.
+  void remerge_changed_bodies();
+  // cell_starts_, cells_, every body's merged_at and the fractions from covers_.
+  void index_merged_covers();
   void refresh_fractions();
 
   int nx_, ny_;
@@ -129,8 +134,8 @@ class ImbCoupling {
   std::vector<double> solid_fraction_;     // dense, clipped at 1
   std::vector<Cover> static_covers_;       // set_static_solid(), merged by map()
   bool static_changed_ = false;            // set_static_solid() since the last merge
-  // Scratch of merge_covers().
-  std::vector<Cover> unsorted_covers_, sorted_by_column_;
+  // Scratch of merge_covers() and remerge_changed_bodies().
+  std::vector<Cover> unsorted_covers_, sorted_by_column_, fresh_covers_, remerged_;
   std::vector<std::size_t> bucket_offsets_;
   std::vector<std::vector<Cover>> traced_;  // scratch of map(): each body's fresh covers
   std::vector<char> cells_changed_;        // scratch of map(): per body

@@ -14,7 +14,12 @@ double nikuradse_mixing_length(double wall_distance, double radius) {
 }
 
 double van_driest_damping(double y_plus, const WallModelParameters& p) {
-  return 1.0 - std::exp(-y_plus / p.van_driest_a_plus);
+  // Beyond y+/A+ = 38, exp(-y+/A+) < 2^-54 and 1 - exp rounds to 1 exactly (doubles below 1
+  // are 2^-53 apart): the same value without the exponential, which most rows of the model's
+  // per-step update would otherwise evaluate.
+  const double x = y_plus / p.van_driest_a_plus;
+  if (x > 38.0) return 1.0;
+  return 1.0 - std::exp(-x);
 }
 
 double spalding_y_plus(double u_plus, const WallModelParameters& p) {

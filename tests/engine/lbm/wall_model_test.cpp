@@ -36,6 +36,16 @@ TEST(WallModel, SpaldingLawHasTheSublayerAndLogLawLimits) {
 }
 
 // Nikuradse's mixing length: l -> 0.4 y at the wall, 0.14 h on the axis.
+TEST(WallModel, VanDriestDampingIsOneMinusTheExponentialBitForBit) {
+  // Far from the wall the damping skips the exponential; it must still be 1 - exp(-y+/A+)
+  // exactly, on both sides of where the shortcut starts (y+/A+ = 38).
+  const WallModelParameters p;
+  for (double x = 0.0; x < 60.0; x += 0.0625) {
+    const double y_plus = x * p.van_driest_a_plus;
+    ASSERT_EQ(van_driest_damping(y_plus, p), 1.0 - std::exp(-y_plus / p.van_driest_a_plus)) << y_plus;
+  }
+}
+
 TEST(WallModel, NikuradseMixingLengthLimits) {
   const MixingLengthWallModel model(1000, 1e-5);
   EXPECT_NEAR(model.outer_mixing_length(0) / 0.5, 0.4, 1e-3);

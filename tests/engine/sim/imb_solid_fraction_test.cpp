@@ -14,6 +14,7 @@
 
 #include "engine/imb/circle_cell_area.hpp"
 #include "engine/imb/imb_coupling.hpp"
+#include "engine/lbm/fluid_solver.hpp"
 
 namespace pf::imb {
 namespace {
@@ -124,6 +125,65 @@ TEST(ImbSolidFraction, IncrementalMappingEqualsAFreshMap) {
         EXPECT_EQ(eps, circle_rectangle_area(b.x, b.y, b.radius, i, j, i + 1, j + 1));
       }
     }
+  }
+}
+
+TEST(ImbSolidFraction, RemergedBedGivesAFreshMapsLoadsBitForBit) {
+  // A bed of touching disks (cells shared by two bodies) beside a static solid: each move
+  // takes some bodies across cell boundaries (their covers are re-merged into the kept ones),
+  // moves others within their cells and leaves the rest at rest. The loads, summed in the
+  // merged cover order, and the blended populations must be those of a fresh map's full merge
+  // bit for bit; so must the covered cells the fluid captures.
+  const int nx = 72, ny = 24;
+  lbm::CollisionParameters p;
+  p.tau0 = 0.7;
+  p.smagorinsky_constant = 0.14;
+  lbm::FluidSolver fluid(nx, ny, p, lbm::BoundaryY::kWalls);
+  const std::size_t cells = static_cast<std::size_t>(nx) * ny;
+  std::vector<double> rho(cells, 1.0), ux(cells), uy(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    ux[c] = 0.02 + 0.001 * std::sin(0.37 * static_cast<double>(c));
+    uy[c] = 0.001 * std::cos(0.23 * static_cast<double>(c));
+  }
+  fluid.initialize_equilibrium(rho, ux, uy);
+  std::vector<std::uint32_t> wall;
+  for (int y = 0; y < ny; ++y) wall.push_back(static_cast<std::uint32_t>(y * nx + nx - 1));
+  std::vector<SolidBody> bodies;
+  for (int k = 0; k < 9; ++k)
+    bodies.push_back({4.2 + 7.1 * k, 3.6 + (k % 2) * 5.4, 0.01 * k, -0.002 * k, 0.001 * (k - 4), 3.7});
+  ImbCoupling incremental(nx, ny, ImbParameters{}, lbm::BoundaryY::kWalls);
+  incremental.set_static_solid(wall);
+  for (int move = 0; move < 24; ++move) {
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      if ((move + k) % 3 == 0) continue;                    // at rest
+      bodies[k].x += (move + k) % 3 == 1 ? 0.31 : 0.0007;   // across cells / within them
+      bodies[k].y += 0.0003 * static_cast<double>(k % 4);
+    }
+    incremental.map(bodies);
+    ImbCoupling fresh(nx, ny, ImbParameters{}, lbm::BoundaryY::kWalls);
+    fresh.set_static_solid(wall);
+    fresh.map(bodies);
+    ASSERT_EQ(incremental.covered_cells(), fresh.covered_cells()) << "move " << move;
+    lbm::FluidSolver a = fluid, b = fluid;
+    incremental.map(bodies, a);
+    fresh.map(bodies, b);
+    ASSERT_TRUE(std::equal(a.captured().cells().begin(), a.captured().cells().end(),
+                           b.captured().cells().begin(), b.captured().cells().end()))
+        << "move " << move;
+    std::vector<BodyLoad> loads_a, loads_b;
+    a.stream_collide();
+    incremental.collide(a, bodies, loads_a);
+    a.finish_step();
+    b.stream_collide();
+    fresh.collide(b, bodies, loads_b);
+    b.finish_step();
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      ASSERT_EQ(loads_a[k].fx, loads_b[k].fx) << "move " << move << " body " << k;
+      ASSERT_EQ(loads_a[k].fy, loads_b[k].fy) << "move " << move << " body " << k;
+      ASSERT_EQ(loads_a[k].torque, loads_b[k].torque) << "move " << move << " body " << k;
+    }
+    ASSERT_EQ(a.post_collision_populations(), b.post_collision_populations()) << "move " << move;
+    fluid = a;  // the next move starts from this step's flow
   }
 }
 
