@@ -206,13 +206,28 @@ template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallF
 void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_tau, double row_omega,
                   const double* cell_tau, const double* cell_omega, const KernelInputs<Real>& k,
                   const double* wall_ax, const RowCapture& capture, RowSums& sums) {
+  if constexpr (kCapture) {
+    // The streamed populations are copied out first, one direction at a time, so that the
+    // collision loop stores only four values beside the populations. A cell's slots are
+    // written only by its own collision, so the copy reads what the loop below reads.
+    for (int i = 0; i < kQ; ++i) {
+      const Real* const from = rs.src[i];
+      double* const to = capture.streamed[i];
+#pragma omp simd
+      for (int x = x_begin; x < x_end; ++x) to[x] = load_population(from[x], i);
+    }
+  }
+  // Locals, not capture's members: read through the reference in the loop, GCC reloaded
+  // and broadcast each pointer and stored with scatters.
+  double* const capture_rho = capture.rho;
+  double* const capture_ux = capture.ux;
+  double* const capture_uy = capture.uy;
+  double* const capture_tau = capture.tau;
   double mass = 0, mx = 0, my = 0, max_u2 = 0;
 #pragma omp simd reduction(+ : mass, mx, my) reduction(max : max_u2)
   for (int x = x_begin; x < x_end; ++x) {
     double f[kQ];
     for (int i = 0; i < kQ; ++i) f[i] = load_population(rs.src[i][x], i);
-    if constexpr (kCapture)
-      for (int i = 0; i < kQ; ++i) capture.streamed[i][x] = f[i];
     const double cell_ax = kWallForce ? k.accel_x + wall_ax[x] : k.accel_x;
     // Scalars, not a RowRelaxation copied per cell: GCC does not vectorize the copy.
     const double tau = kLes ? cell_tau[x - x_begin] : row_tau;
@@ -221,10 +236,10 @@ void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_
         f, RowRelaxation{tau, omega}, 0.0, cell_ax, k.accel_y);
     for (int i = 0; i < kQ; ++i) rs.dst[i][x] = store_population<Real>(f[i], i);
     if constexpr (kCapture) {
-      capture.rho[x] = c.rho;
-      capture.ux[x] = c.ux;
-      capture.uy[x] = c.uy;
-      capture.tau[x] = c.tau;
+      capture_rho[x] = c.rho;
+      capture_ux[x] = c.ux;
+      capture_uy[x] = c.uy;
+      capture_tau[x] = c.tau;
     }
     mass += c.rho;
     mx += c.rho * c.ux;
