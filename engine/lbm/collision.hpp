@@ -100,7 +100,9 @@ inline LesRelaxation smagorinsky_relaxation(const RowRelaxation& row, double les
 }
 
 // Evaluates w_i [a + 3 c_i.(jx, jy) + 4.5 Q_i:S] for all nine directions and
-// adds it to keep * f_i (keep = 0 replaces f).
+// adds it to keep * f_i; without kKeep it replaces f_i (not 0 * f_i, which
+// IEEE arithmetic would make the compiler load and multiply).
+template <bool kKeep>
 inline void hermite_populations(double (&f)[kQ], double keep, double a, double jx, double jy,
                                 double sxx, double sxy, double syy) {
   constexpr double kRest = 4.0 / 9, kAxis = 1.0 / 9, kDiagonal = 1.0 / 36;
@@ -110,15 +112,16 @@ inline void hermite_populations(double (&f)[kQ], double keep, double a, double j
   const double axis_y = a + 3.0 * syy - 1.5 * sxx;
   const double diagonal = a + 3.0 * trace;
   const double jx3 = 3.0 * jx, jy3 = 3.0 * jy, sxy9 = 9.0 * sxy;
-  f[0] = keep * f[0] + kRest * rest;
-  f[1] = keep * f[1] + kAxis * (axis_x + jx3);
-  f[2] = keep * f[2] + kAxis * (axis_y + jy3);
-  f[3] = keep * f[3] + kAxis * (axis_x - jx3);
-  f[4] = keep * f[4] + kAxis * (axis_y - jy3);
-  f[5] = keep * f[5] + kDiagonal * (diagonal + jx3 + jy3 + sxy9);
-  f[6] = keep * f[6] + kDiagonal * (diagonal - jx3 + jy3 - sxy9);
-  f[7] = keep * f[7] + kDiagonal * (diagonal - jx3 - jy3 + sxy9);
-  f[8] = keep * f[8] + kDiagonal * (diagonal + jx3 - jy3 - sxy9);
+  const double h[kQ] = {kRest * rest,
+                        kAxis * (axis_x + jx3),
+                        kAxis * (axis_y + jy3),
+                        kAxis * (axis_x - jx3),
+                        kAxis * (axis_y - jy3),
+                        kDiagonal * (diagonal + jx3 + jy3 + sxy9),
+                        kDiagonal * (diagonal - jx3 + jy3 - sxy9),
+                        kDiagonal * (diagonal - jx3 - jy3 + sxy9),
+                        kDiagonal * (diagonal + jx3 - jy3 - sxy9)};
+  for (int i = 0; i < kQ; ++i) f[i] = kKeep ? keep * f[i] + h[i] : h[i];
 }
 
 // What a collision leaves behind besides the populations: the cell's moments
@@ -130,36 +133,61 @@ struct CollidedCell {
   double tau;  // tau* with LES, the row's tau0 without
 };
 
-// Collides one cell in place: post-collision populations replace f. accel is
-// the body-force acceleration, les_coefficient = 18 C_s^2.
+// What the relaxation of a cell's populations starts from: its moments, its
+// non-equilibrium stress (zero where the operator needs none) and the
+// relaxation time, tau* with LES, the row's tau0 without. Everything a
+// collision computes before it touches a population.
+struct CellRelaxation {
+  double rho;
+  double ux;  // with the Guo half-force shift
+  double uy;
+  StressNeq pi;
+  double tau;
+  double omega;
+};
+
+// The first half of collide_cell (below): moments, stress and (kLes) the
+// Smagorinsky relaxation of populations f. Member by member, so that a loop
+// over cells that keeps the result in buffers still vectorizes.
+template <CollisionOperator kOp, bool kLes, bool kForce>
+inline CellRelaxation cell_relaxation(const double (&f)[kQ], const RowRelaxation row, double les_coefficient,
+                                      double accel_x, double accel_y) {
+  const CellMoments m = cell_moments(f, kForce ? accel_x : 0.0, kForce ? accel_y : 0.0);
+  CellRelaxation r;
+  r.rho = m.rho;
+  r.ux = m.ux;
+  r.uy = m.uy;
+  r.pi = {0, 0, 0};
+  r.tau = row.tau0;
+  r.omega = row.omega0;
+  if constexpr (kLes || kOp == CollisionOperator::kRegularized) r.pi = stress_neq(f, m);
+  if constexpr (kLes) {
+    const LesRelaxation les = smagorinsky_relaxation(row, les_coefficient, r.pi, m.inv_rho);
+    r.tau = les.tau;
+    r.omega = les.omega;
+  }
+  return r;
+}
+
+// The second half: relaxes populations f (for BGK the same f that r came
+// from; the regularized operator reads only r) with r's moments, stress and
+// omega, adding Guo's source for acceleration accel.
 //   regularized: f_i = f_eq_i + (1 - omega) f_neq_i^(2) + (1 - omega/2) S_i
 //   BGK:         f_i = (1 - omega) f_i + omega f_eq_i + (1 - omega/2) S_i
-// with Guo's source S_i, in the Hermite form of the file comment.
-// row is taken by value: the kernel passes each cell's own (tau*, 1/tau*)
-// from its LES pass, and a reference to a loop-local would stop GCC from
-// vectorizing the loop.
-template <CollisionOperator kOp, bool kLes, bool kForce>
-inline CollidedCell collide_cell(double (&f)[kQ], const RowRelaxation row, double les_coefficient,
-                                 double accel_x, double accel_y) {
-  const CellMoments m = cell_moments(f, kForce ? accel_x : 0.0, kForce ? accel_y : 0.0);
-  double omega = row.omega0;
-  double tau = row.tau0;
-  StressNeq pi{0, 0, 0};
-  if constexpr (kLes || kOp == CollisionOperator::kRegularized) pi = stress_neq(f, m);
-  if constexpr (kLes) {
-    const LesRelaxation les = smagorinsky_relaxation(row, les_coefficient, pi, m.inv_rho);
-    tau = les.tau;
-    omega = les.omega;
-  }
-  const double jx = m.rho * m.ux, jy = m.rho * m.uy;  // momentum with the half-force shift
+// in the Hermite form of the file comment.
+template <CollisionOperator kOp, bool kForce>
+inline void relax_populations(double (&f)[kQ], const CellRelaxation& r, double accel_x, double accel_y) {
+  const double omega = r.omega;
+  const double rho = r.rho, ux = r.ux, uy = r.uy;
+  const double jx = rho * ux, jy = rho * uy;  // momentum with the half-force shift
   // Guo's source: first moment F, second moment u F + F u; F = rho g.
   double source = 0, fx = 0, fy = 0;
   if constexpr (kForce) {
     source = 1.0 - 0.5 * omega;
-    fx = source * m.rho * accel_x;
-    fy = source * m.rho * accel_y;
+    fx = source * rho * accel_x;
+    fy = source * rho * accel_y;
   }
-  const double uux = m.ux * jx, uxy = m.ux * jy, uuy = m.uy * jy;  // rho u u
+  const double uux = ux * jx, uxy = ux * jy, uuy = uy * jy;  // rho u u
   if constexpr (kOp == CollisionOperator::kRegularized) {
     // With Guo forcing, f - f_eq(u) carries the first moment -F/2 (u is
     // shifted by F/2rho). Projecting it away would lose part of the force
@@ -167,17 +195,27 @@ inline CollidedCell collide_cell(double (&f)[kQ], const RowRelaxation row, doubl
     // term is kept: the first moment becomes j - (1 - omega) F/2 + (1 - omega/2) F.
     const double keep = 1.0 - omega;
     const double half_force = kForce ? 0.5 * keep : 0.0;
-    hermite_populations(f, 0.0, m.rho, jx - half_force * m.rho * accel_x + fx,
-                        jy - half_force * m.rho * accel_y + fy,
-                        uux + keep * pi.xx + 2.0 * m.ux * fx,
-                        uxy + keep * pi.xy + m.ux * fy + m.uy * fx,
-                        uuy + keep * pi.yy + 2.0 * m.uy * fy);
+    hermite_populations<false>(f, 0.0, rho, jx - half_force * rho * accel_x + fx, jy - half_force * rho * accel_y + fy,
+                        uux + keep * r.pi.xx + 2.0 * ux * fx, uxy + keep * r.pi.xy + ux * fy + uy * fx,
+                        uuy + keep * r.pi.yy + 2.0 * uy * fy);
   } else {
-    hermite_populations(f, 1.0 - omega, omega * m.rho, omega * jx + fx, omega * jy + fy,
-                        omega * uux + 2.0 * m.ux * fx, omega * uxy + m.ux * fy + m.uy * fx,
-                        omega * uuy + 2.0 * m.uy * fy);
+    hermite_populations<true>(f, 1.0 - omega, omega * rho, omega * jx + fx, omega * jy + fy,
+                        omega * uux + 2.0 * ux * fx, omega * uxy + ux * fy + uy * fx,
+                        omega * uuy + 2.0 * uy * fy);
   }
-  return {m.rho, m.ux, m.uy, tau};
+}
+
+// Collides one cell in place: post-collision populations replace f. accel is
+// the body-force acceleration, les_coefficient = 18 C_s^2. The operators of
+// relax_populations, with the relaxation of cell_relaxation.
+// row is taken by value: the kernel builds it from scalars in its SIMD loop,
+// and a reference to a loop-local would stop GCC from vectorizing the loop.
+template <CollisionOperator kOp, bool kLes, bool kForce>
+inline CollidedCell collide_cell(double (&f)[kQ], const RowRelaxation row, double les_coefficient,
+                                 double accel_x, double accel_y) {
+  const CellRelaxation r = cell_relaxation<kOp, kLes, kForce>(f, row, les_coefficient, accel_x, accel_y);
+  relax_populations<kOp, kForce>(f, r, accel_x, accel_y);
+  return {r.rho, r.ux, r.uy, r.tau};
 }
 
 }  // namespace pf::lbm

@@ -176,60 +176,92 @@ inline void copy_captured(CapturedCells& captured, std::size_t first_slot, const
   }
 }
 
-// The LES's relaxation time of cells [x_begin, x_end) into tau[x - x_begin]
-// and omega[x - x_begin]: the same moments, stress and closed form that
-// collide_cell<kOp, true, ...> evaluates, as a loop of its own (les_pass.hpp),
-// over runs of kLesChunk cells.
-template <class Real, bool kForce, bool kWallForce>
+// The relaxation of every cell of a run of at most kLesChunk cells
+// (CellRelaxation, les_pass.hpp), member by member: cell x - x_begin of
+// the run is element x - x_begin of each array.
+struct RunRelaxation {
+  alignas(64) double rho[kLesChunk];
+  alignas(64) double ux[kLesChunk];
+  alignas(64) double uy[kLesChunk];
+  alignas(64) double pi_xx[kLesChunk];
+  alignas(64) double pi_xy[kLesChunk];
+  alignas(64) double pi_yy[kLesChunk];
+  alignas(64) double tau[kLesChunk];
+  alignas(64) double omega[kLesChunk];
+};
+
+// The moments, stress and LES relaxation time of cells [x_begin, x_end)
+// (cell_relaxation, the first half of collide_cell<kOp, true, ...>) into
+// run, as a loop of its own (les_pass.hpp).
+template <class Real, CollisionOperator kOp, bool kForce, bool kWallForce>
 void les_relaxation_pass(const RowSources<Real> rs, int x_begin, int x_end, const RowRelaxation row,
-                         const KernelInputs<Real>& k, const double* wall_ax, double* tau, double* omega) {
+                         const KernelInputs<Real>& k, const double* wall_ax, RunRelaxation& run) {
+  constexpr bool kForced = kForce || kWallForce;
+  const double tau0 = row.tau0, omega0 = row.omega0, les_coefficient = k.les_coefficient;
 #pragma omp simd
   for (int x = x_begin; x < x_end; ++x) {
     double f[kQ];
     for (int i = 0; i < kQ; ++i) f[i] = load_population(rs.src[i][x], i);
     const double cell_ax = kWallForce ? k.accel_x + wall_ax[x] : k.accel_x;
-    const bool forced = kForce || kWallForce;
-    const CellMoments m = cell_moments(f, forced ? cell_ax : 0.0, forced ? k.accel_y : 0.0);
-    const LesRelaxation les = smagorinsky_relaxation(row, k.les_coefficient, stress_neq(f, m), m.inv_rho);
-    tau[x - x_begin] = les.tau;
-    omega[x - x_begin] = les.omega;
+    const CellRelaxation r =
+        cell_relaxation<kOp, true, kForced>(f, RowRelaxation{tau0, omega0}, les_coefficient, cell_ax, k.accel_y);
+    const int c = x - x_begin;
+    run.rho[c] = r.rho;
+    run.ux[c] = r.ux;
+    run.uy[c] = r.uy;
+    run.pi_xx[c] = r.pi.xx;
+    run.pi_xy[c] = r.pi.xy;
+    run.pi_yy[c] = r.pi.yy;
+    run.tau[c] = r.tau;
+    run.omega[c] = r.omega;
   }
 }
 
 // Columns [x_begin, x_end) of one row: a run of the interior (unit-stride
 // sources, row_sources) or one seam cell (cell_pointers), by the same code so
 // that every cell's arithmetic is compiled alike. With kLes each cell relaxes
-// with its own (tau*, omega) from les_relaxation_pass, otherwise with the row's.
-// With kCapture each column's state goes to the row's capture at x; with
-// kWallForce each cell adds its column's wall acceleration wall_ax[x].
+// with the moments, stress and tau* that les_relaxation_pass left in run for
+// it (the regularized operator then reads no population: relax_populations
+// needs only those), otherwise the cell's relaxation is computed here, with
+// the row's tau0. With kCapture each column's state goes to the row's capture
+// at x; with kWallForce each cell adds its column's wall acceleration wall_ax[x].
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
 void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_tau, double row_omega,
-                  const double* cell_tau, const double* cell_omega, const KernelInputs<Real>& k,
-                  const double* wall_ax, const RowCapture& capture, RowSums& sums) {
+                  const RunRelaxation* run, const KernelInputs<Real>& k, const double* wall_ax,
+                  const RowCapture& capture, RowSums& sums) {
+  constexpr bool kForced = kForce || kWallForce;
+  constexpr bool kReadsPopulations = !kLes || kCapture || kOp == CollisionOperator::kBgk;
   double mass = 0, mx = 0, my = 0, max_u2 = 0;
 #pragma omp simd reduction(+ : mass, mx, my) reduction(max : max_u2)
   for (int x = x_begin; x < x_end; ++x) {
-    double f[kQ];
-    for (int i = 0; i < kQ; ++i) f[i] = load_population(rs.src[i][x], i);
+    double f[kQ] = {};
+    if constexpr (kReadsPopulations)
+      for (int i = 0; i < kQ; ++i) f[i] = load_population(rs.src[i][x], i);
     if constexpr (kCapture)
       for (int i = 0; i < kQ; ++i) capture.streamed[i][x] = f[i];
     const double cell_ax = kWallForce ? k.accel_x + wall_ax[x] : k.accel_x;
-    // Scalars, not a RowRelaxation copied per cell: GCC does not vectorize the copy.
-    const double tau = kLes ? cell_tau[x - x_begin] : row_tau;
-    const double omega = kLes ? cell_omega[x - x_begin] : row_omega;
-    const CollidedCell c = collide_cell<kOp, false, kForce || kWallForce>(
-        f, RowRelaxation{tau, omega}, 0.0, cell_ax, k.accel_y);
+    const CellRelaxation r = [&] {
+      if constexpr (kLes) {
+        const int c = x - x_begin;
+        return CellRelaxation{run->rho[c], run->ux[c],  run->uy[c], {run->pi_xx[c], run->pi_xy[c], run->pi_yy[c]},
+                              run->tau[c], run->omega[c]};
+      } else {
+        // Scalars, not a RowRelaxation read per cell: GCC does not vectorize the copy.
+        return cell_relaxation<kOp, false, kForced>(f, RowRelaxation{row_tau, row_omega}, 0.0, cell_ax, k.accel_y);
+      }
+    }();
+    relax_populations<kOp, kForced>(f, r, cell_ax, k.accel_y);
     for (int i = 0; i < kQ; ++i) rs.dst[i][x] = store_population<Real>(f[i], i);
     if constexpr (kCapture) {
-      capture.rho[x] = c.rho;
-      capture.ux[x] = c.ux;
-      capture.uy[x] = c.uy;
-      capture.tau[x] = c.tau;
+      capture.rho[x] = r.rho;
+      capture.ux[x] = r.ux;
+      capture.uy[x] = r.uy;
+      capture.tau[x] = r.tau;
     }
-    mass += c.rho;
-    mx += c.rho * c.ux;
-    my += c.rho * c.uy;
-    max_u2 = std::max(max_u2, c.ux * c.ux + c.uy * c.uy);
+    mass += r.rho;
+    mx += r.rho * r.ux;
+    my += r.rho * r.uy;
+    max_u2 = std::max(max_u2, r.ux * r.ux + r.uy * r.uy);
   }
   sums.mass += mass;
   sums.mx += mx;
@@ -243,14 +275,14 @@ void collide_interior(const RowSources<Real> rs, int x_begin, int x_end, const R
                       RowSums& sums) {
   if constexpr (!kLes) {
     collide_span<Real, kOp, false, kForce, kWallForce, kCapture>(rs, x_begin, x_end, row.tau0, row.omega0,
-                                                           nullptr, nullptr, k, wall_ax, capture, sums);
+                                                                 nullptr, k, wall_ax, capture, sums);
   } else {
-    alignas(64) double tau[kLesChunk], omega[kLesChunk];
+    RunRelaxation run;
     for (int begin = x_begin; begin < x_end; begin += kLesChunk) {
       const int end = std::min(x_end, begin + kLesChunk);
-      les_relaxation_pass<Real, kForce, kWallForce>(rs, begin, end, row, k, wall_ax, tau, omega);
-      collide_span<Real, kOp, true, kForce, kWallForce, kCapture>(rs, begin, end, row.tau0, row.omega0,
-                                                            tau, omega, k, wall_ax, capture, sums);
+      les_relaxation_pass<Real, kOp, kForce, kWallForce>(rs, begin, end, row, k, wall_ax, run);
+      collide_span<Real, kOp, true, kForce, kWallForce, kCapture>(rs, begin, end, row.tau0, row.omega0, &run, k,
+                                                                  wall_ax, capture, sums);
     }
   }
 }

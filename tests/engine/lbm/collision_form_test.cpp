@@ -118,10 +118,10 @@ double textbook_smagorinsky_tau(double tau0, double cs, const double (&neq)[kQ],
 
 // One step of the fluid kernel from random near-equilibrium states against the
 // per-direction operator with the textbook tau*, cell by cell: the kernel's
-// separate LES pass must give the same tau* and populations to round-off
+// SIMD collision with the LES fused must give the same tau* and populations to round-off
 // (1e-15 relative for tau*, 1e-14 for |f_i - f_i,ref| / w_i, as above).
 void expect_kernel_matches_textbook(CollisionOperator op, StreamingScheme streaming) {
-  const int nx = 300, ny = 12;  // 298-cell interior rows: two LES chunks and a remainder
+  const int nx = 300, ny = 12;  // 298-cell interior rows: whole SIMD blocks and a remainder
   const double tau0 = 0.50003, cs = 0.14, ax = 3e-6, ay = -1e-6;
   CollisionParameters p;
   p.op = op;
