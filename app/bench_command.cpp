@@ -171,8 +171,9 @@ nlohmann::json bench_beds(const BenchRequest& request) {
   return rows;
 }
 
-// The D3Q19 pipe kernel against the copy of its 19 arrays, MLUPS over fluid cells
-// (the kernel updates only those) and over all cells (the copy's).
+// The D3Q19 pipe kernel, pull and AA, against the copy of its 19 arrays and
+// their in-place limit, MLUPS over fluid cells (the kernel updates only those)
+// and over all cells (the limits').
 nlohmann::json bench_pipe3d(const BenchRequest& request, const std::vector<int>& threads,
                             const std::vector<lbm::PopulationPrecision>& precisions) {
   nlohmann::json rows = nlohmann::json::array();
@@ -180,22 +181,24 @@ nlohmann::json bench_pipe3d(const BenchRequest& request, const std::vector<int>&
   for (int d : request.pipe_diameters)
     if (d > 0) diameters.push_back(d);
   if (!request.json && !diameters.empty())
-    fmt::print("{:>15} {:>7} {:>16} {:>9} {:>9} {:>12} {:>10}\n", "D3Q19 pipe", "threads", "kernel",
-               "precision", "MLUPS", "limit MLUPS", "% of limit");
+    fmt::print("{:>15} {:>7} {:>16} {:>9} {:>9} {:>9} {:>12} {:>10} {:>14} {:>10}\n", "D3Q19 pipe",
+               "threads", "kernel", "streaming", "precision", "MLUPS", "limit MLUPS", "% of limit",
+               "in-place limit", "% in-place");
   for (int diameter : diameters) {
     const int n = diameter + 2;
     for (int t : threads) {
       omp_set_num_threads(t);
       const perf::Throughput limit = perf::measure_pipe_stream_limit(n, diameter, request.min_seconds);
+      const perf::Throughput in_place =
+          perf::measure_pipe_in_place_limit(n, diameter, request.min_seconds);
       for (const lbm::PopulationPrecision precision : precisions)
       for (const KernelVariant& v : kVariants) {
-        if (v.streaming != lbm::StreamingScheme::kPull) continue;  // the 3D kernel is a pull kernel
         lbm::CollisionParameters p;
         p.op = v.op;
         p.tau0 = kStudyTau0;
         p.smagorinsky_constant = v.smagorinsky_constant;
         const perf::Throughput fluid =
-            perf::measure_pipe_fluid(n, diameter, p, request.min_seconds, precision);
+            perf::measure_pipe_fluid(n, diameter, p, request.min_seconds, precision, v.streaming);
         rows.push_back({{"nx", n},
                         {"ny", n},
                         {"nz", n},
@@ -203,26 +206,31 @@ nlohmann::json bench_pipe3d(const BenchRequest& request, const std::vector<int>&
                         {"threads", t},
                         {"precision", lbm::precision_name(precision)},
                         {"kernel", v.name},
+                        {"streaming", streaming_name(v.streaming)},
                         {"mlups", fluid.mlups},
                         {"cpu_mlups", fluid.cpu_mlups},
                         {"limit_mlups", limit.mlups},
                         {"limit_cpu_mlups", limit.cpu_mlups},
                         {"limit_bandwidth_GB_s", limit.mlups * perf::kPipeBytesPerCellUpdate * 1e-3},
                         {"fraction_of_limit", fluid.mlups / limit.mlups},
+                        {"in_place_limit_mlups", in_place.mlups},
+                        {"in_place_limit_cpu_mlups", in_place.cpu_mlups},
+                        {"fraction_of_in_place_limit", fluid.mlups / in_place.mlups},
                         {"steps", fluid.steps}});
         if (!request.json)
-          fmt::print("{:>15} {:>7} {:>16} {:>9} {:>9.1f} {:>12.1f} {:>9.0f}%\n",
-                     fmt::format("{}^3 D={}", n, diameter), t, v.name,
+          fmt::print("{:>15} {:>7} {:>16} {:>9} {:>9} {:>9.1f} {:>12.1f} {:>9.0f}% {:>14.1f} {:>9.0f}%\n",
+                     fmt::format("{}^3 D={}", n, diameter), t, v.name, streaming_name(v.streaming),
                      lbm::precision_name(precision), fluid.mlups, limit.mlups,
-                     100 * fluid.mlups / limit.mlups);
+                     100 * fluid.mlups / limit.mlups, in_place.mlups, 100 * fluid.mlups / in_place.mlups);
         std::fflush(stdout);
       }
     }
   }
   if (!request.json && !diameters.empty())
     fmt::print("D3Q19 limit: a pure copy of the 19 population arrays (304 bytes per cell update, "
-               "float64, two lattices, also for the float32 rows); kernel MLUPS count the fluid cells "
-               "inside the circle.\n\n");
+               "float64, two lattices, also for the float32 rows); in-place limit: the same arrays "
+               "read and written back in one lattice (AA's pattern); kernel MLUPS count the fluid "
+               "cells inside the circle.\n\n");
   return rows;
 }
 
@@ -299,6 +307,7 @@ int bench_command(const BenchRequest& request) {
                         {"limit_bandwidth_GB_s", limit.mlups * perf::kBytesPerCellUpdate * 1e-3},
                         {"fraction_of_limit", fluid.mlups / limit.mlups},
                         {"in_place_limit_mlups", in_place.mlups},
+                        {"in_place_limit_cpu_mlups", in_place.cpu_mlups},
                         {"fraction_of_in_place_limit", fluid.mlups / in_place.mlups},
                         {"cost_over_bgk", les_cost},
                         {"steps", fluid.steps},

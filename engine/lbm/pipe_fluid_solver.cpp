@@ -1,4 +1,4 @@
-// The 3D pipe's fused pull stream-collide kernel (see pipe_fluid_solver.hpp).
+// The 3D pipe's fused stream-collide kernel, pull or AA (see pipe_fluid_solver.hpp).
 #include "engine/lbm/pipe_fluid_solver.hpp"
 
 #include <algorithm>
@@ -65,6 +65,15 @@ struct RowPointers {
   // wall link's moving-wall weight (0 off the links).
   const Real* self[kQ3];
   double wall_term[kQ3];
+  // The AA neighbour pass writes in place: each column's collided population
+  // opp(i) goes back where its population i came from, primary[i][x +
+  // shift1[i]] (a row of the lattice) or at a seam the ghost value
+  // primary_below[i] / primary_above[i]; the chunk is collided into a buffer
+  // first (write_back_chunk).
+  bool write_back;
+  Real* primary[kQ3];
+  Real* primary_below[kQ3];
+  Real* primary_above[kQ3];
 };
 
 constexpr bool opposites_weigh_the_same() {
@@ -112,6 +121,37 @@ inline double speed2(const LatticeCollided<L>& c) {
   return c.u[0] * c.u[0] + c.u[1] * c.u[1] + c.u[2] * c.u[2];
 }
 
+// The buffers of one halo exchange (doubles: a stored float survives float ->
+// double -> float exactly).
+struct HaloBuffers {
+  std::span<double> to_previous, to_next, from_previous, from_next;
+};
+
+// One exchange of the populations that cross the cuts, five directions each
+// way for every fluid row, in one fixed order on both sides: send(i, row)
+// gives each value, which travels to the next rank for c_x(i) > 0 if
+// outgoing_goes_up (to the previous one otherwise), and receive(i, row, v)
+// takes what arrived for the same (i, row) from the other side (collective).
+template <class Rows, class Send, class Receive>
+void halo_round(SlabCommunicator& comm, const Rows& fluid_rows, const HaloBuffers& halo,
+                bool outgoing_goes_up, Send&& send, Receive&& receive) {
+  std::size_t to_next = 0, to_previous = 0;
+  for (int i = 0; i < kQ3; ++i) {
+    if (L::kC[i][0] == 0) continue;
+    const bool up = (L::kC[i][0] > 0) == outgoing_goes_up;
+    for (const auto& r : fluid_rows)
+      (up ? halo.to_next[to_next++] : halo.to_previous[to_previous++]) = send(i, r.row);
+  }
+  comm.exchange_with_neighbours(halo.to_previous, halo.to_next, halo.from_previous, halo.from_next);
+  std::size_t from_previous = 0, from_next = 0;
+  for (int i = 0; i < kQ3; ++i) {
+    if (L::kC[i][0] == 0) continue;
+    const bool up = (L::kC[i][0] > 0) == outgoing_goes_up;
+    for (const auto& r : fluid_rows)
+      receive(i, r.row, up ? halo.from_previous[from_previous++] : halo.from_next[from_next++]);
+  }
+}
+
 }  // namespace
 
 PipeFluidSolver::PipeFluidSolver(const PipeLatticeParameters& lattice,
@@ -134,11 +174,13 @@ PipeFluidSolver::PipeFluidSolver(const PipeLatticeParameters& lattice,
   if (lattice.boundary != CrossSectionBoundary::kPeriodic) links_ = lbm::wall_links(section_);
   slab_ = axis_slab(lattice.nx, comm.rank(), comm.ranks());
   if (lattice.precision == PopulationPrecision::kFloat32) populations_.emplace<Populations<float>>();
+  plan_rows();
+  const bool aa = lattice.streaming == StreamingScheme::kAa;
   std::visit(
       [&](auto& pop) {
         using Real = std::remove_reference_t<decltype(pop.current.raw()[0])>;
         pop.current = BasicPipeLattice<Real>(slab_.planes, n);
-        pop.next = BasicPipeLattice<Real>(slab_.planes, n);
+        if (!aa) pop.next = BasicPipeLattice<Real>(slab_.planes, n);
         // Solid cells keep rest equilibrium in both lattices; nothing reads them.
         for (BasicPipeLattice<Real>* field : {&pop.current, &pop.next})
 #pragma GCC unroll 32
@@ -147,9 +189,11 @@ PipeFluidSolver::PipeFluidSolver(const PipeLatticeParameters& lattice,
         const std::size_t plane = std::size_t(n) * n;
         pop.ghost_below.assign(kQ3 * plane, Real(0));
         pop.ghost_above.assign(kQ3 * plane, Real(0));
+        if (!aa) return;
+        pop.second_sources.assign(second_sources_.size() * slab_.planes, Real(0));
+        pop.wall_self.assign(wall_self_plans_.size() * kQ3 * slab_.planes, Real(0));
       },
       populations_);
-  plan_rows();
   const std::size_t crossing = crossing_directions() * fluid_rows_.size();
   halo_send_below_.assign(crossing, 0.0);
   halo_send_above_.assign(crossing, 0.0);
@@ -168,7 +212,8 @@ void PipeFluidSolver::plan_rows() {
   for (int k = 0; k < n; ++k) {
     for (int j = 0; j < n; ++j) {
       if (!is_fluid(j, k)) continue;
-      RowPlan plan{k * n + j, false, {}, 0.0, {0.0, 0.0}, {}};
+      RowPlan plan{k * n + j, false, {}, 0.0, {0.0, 0.0}, {}, {}, -1};
+      plan.second_source.fill(-1);
       if (!periodic) {
         const double r = section_.radial_distance(j, k);
         plan.wall_distance = section_.radius - r;
@@ -212,6 +257,22 @@ void PipeFluidSolver::plan_rows() {
     }
   }
   layer_begin_.push_back(fluid_rows_.size());
+  // AA: the pass inputs another cell may overwrite before the kernel reads them.
+  second_sources_.clear();
+  wall_self_plans_.clear();
+  if (lattice_.streaming == StreamingScheme::kAa) {
+    for (std::size_t r = 0; r < fluid_rows_.size(); ++r) {
+      RowPlan& plan = fluid_rows_[r];
+      for (int i = 0; i < kQ3; ++i) {
+        if (plan.pulls[i].b == 0.0) continue;
+        plan.second_source[i] = static_cast<int>(second_sources_.size());
+        second_sources_.push_back({static_cast<int>(r), i});
+      }
+      if (!plan.has_wall_links) continue;
+      plan.wall_self = static_cast<int>(wall_self_plans_.size());
+      wall_self_plans_.push_back(static_cast<int>(r));
+    }
+  }
   layer_sums_.assign((layer_begin_.size() - 1) * kSumsPerPlane * std::size_t(nx()), 0.0);
   row_relaxation_.assign(fluid_rows_.size(), {collision_.tau0, 1.0 / collision_.tau0});
   std::size_t wall_rows = 0;
@@ -254,6 +315,7 @@ void PipeFluidSolver::initialize_equilibrium(std::span<const double> rho, std::s
   if (rho.size() != cells || ux.size() != cells || uy.size() != cells || uz.size() != cells)
     throw std::invalid_argument("PipeFluidSolver::initialize_equilibrium: field size mismatch");
   const int nx = this->nx();
+  streamed_in_place_ = false;  // every fluid slot is written in the pull layout
   std::visit(
       [&](auto& pop) {
         using Real = std::remove_reference_t<decltype(pop.current.raw()[0])>;
@@ -387,6 +449,32 @@ void stream_chunk(const RowPointers<Real>& p, int nx, int begin, int end, bool c
   }
 }
 
+// The AA neighbour pass's collided chunk, as stored, direction by direction.
+template <class Real>
+struct CollidedChunk {
+  alignas(64) Real f[kQ3][kRowChunk];
+};
+
+// Writes the collided columns [begin, end) back in place (RowPointers::primary):
+// population opp(i) into the slot population i was read from, so that every
+// cell writes exactly the slots it read and the next local pass finds its
+// arriving f_i in its own slot opp(i).
+template <class Real>
+void write_back_chunk(const RowPointers<Real>& p, int nx, int begin, int end,
+                      const CollidedChunk<Real>& collided) {
+#pragma GCC unroll 1
+  for (int i = 0; i < kQ3; ++i) {
+    const Real* const from = collided.f[L::opposite(i)] - begin;
+    const int shift = p.shift1[i];
+    Real* const to = p.primary[i] + shift;
+    const int inner_begin = std::max(begin, -shift), inner_end = std::max(inner_begin, std::min(end, nx - shift));
+    for (int x = begin; x < inner_begin; ++x) *p.primary_below[i] = from[x];
+#pragma omp simd
+    for (int x = inner_begin; x < inner_end; ++x) to[x] = from[x];
+    for (int x = inner_end; x < end; ++x) *p.primary_above[i] = from[x];
+  }
+}
+
 // Each column's density and momentum, for the plane sums after the row.
 struct RowMoments {
   double *mass, *mx, *my, *mz;
@@ -400,6 +488,7 @@ struct RowMoments {
 template <CollisionOperator kOp, bool kLes, bool kForce, bool kColumnAccel, class Real>
 [[gnu::always_inline]] inline double collide_column(const StreamedChunk& chunk, int column, int x,
                                                     Real* const dst, const std::ptrdiff_t dst_stride,
+                                                    const int dst_offset,
                                                     const RowRelaxation relaxation,
                                                     double les_coefficient, const Vector<3>& accel,
                                                     const RowMoments& out) {
@@ -410,7 +499,7 @@ template <CollisionOperator kOp, bool kLes, bool kForce, bool kColumnAccel, clas
   if constexpr (kColumnAccel) g = {chunk.accel[0][column], chunk.accel[1][column], chunk.accel[2][column]};
   const LatticeCollided<L> cell = lattice_collide<L, kOp, kLes, kForce>(f, relaxation, les_coefficient, g);
 #pragma GCC unroll 32
-  for (int i = 0; i < kQ3; ++i) dst[i * dst_stride + x] = store_population<Real, L>(f[i], i);
+  for (int i = 0; i < kQ3; ++i) dst[i * dst_stride + x - dst_offset] = store_population<Real, L>(f[i], i);
   out.mass[x] = cell.rho;
   out.mx[x] = cell.rho * cell.u[0];
   out.my[x] = cell.rho * cell.u[1];
@@ -419,14 +508,16 @@ template <CollisionOperator kOp, bool kLes, bool kForce, bool kColumnAccel, clas
 }
 
 // Collides the streamed columns [begin, begin + count) of a chunk that starts
-// at column chunk_begin (collide_column) and returns their largest u^2 (a
+// at column chunk_begin (collide_column) into dst[i dst_stride + x -
+// dst_offset] and returns their largest u^2 (a
 // maximum: exact in any order). A count that is a multiple of kLanes runs in
 // AVX-512 iterations only. Each lane's arithmetic is the scalar operator's,
 // with no contraction (engine/CMakeLists.txt), so a cell's bits do not depend
 // on the lane or on where a rank's seams are.
 template <CollisionOperator kOp, bool kLes, bool kForce, bool kColumnAccel, class Real>
 double collide_columns(const StreamedChunk& chunk, int chunk_begin, int begin, int count, Real* const dst,
-                       const std::ptrdiff_t dst_stride, const KernelInputs& k, const RowMoments& out) {
+                       const std::ptrdiff_t dst_stride, const int dst_offset, const KernelInputs& k,
+                       const RowMoments& out) {
   const RowRelaxation relaxation = k.relaxation;
   const double les_coefficient = k.les_coefficient;
   const Vector<3> accel = k.accel;
@@ -434,32 +525,40 @@ double collide_columns(const StreamedChunk& chunk, int chunk_begin, int begin, i
   double max_u2 = 0;
 #pragma omp simd reduction(max : max_u2)
   for (int c = 0; c < count; ++c)
-    max_u2 = std::max(max_u2, collide_column<kOp, kLes, kForce, kColumnAccel>(chunk, offset + c, begin + c, dst, dst_stride,
-                                                                relaxation, les_coefficient, accel, out));
+    max_u2 = std::max(max_u2, collide_column<kOp, kLes, kForce, kColumnAccel>(
+                                  chunk, offset + c, begin + c, dst, dst_stride, dst_offset, relaxation,
+                                  les_coefficient, accel, out));
   return max_u2;
 }
 
 // One row, chunk by chunk: stream (stream_chunk, after wall_function_columns
-// with a wall function) and collide (collide_columns) every column, then add
-// each column's moments to its plane's sums; returns the row's largest u^2.
+// with a wall function) and collide (collide_columns) every column, in the AA
+// neighbour pass through a buffer written back in place (write_back_chunk),
+// then add each column's moments to its plane's sums; returns the row's
+// largest u^2.
 template <CollisionOperator kOp, bool kLes, bool kForce, bool kWallRow, bool kWallFunction, class Real>
 double stream_collide_row(const KernelInputs& k, const RowPointers<Real>& p, int nx, const PlaneSums& sums) {
   // A wall function's force makes every column forced, each with its own acceleration.
   constexpr bool kForced = kForce || kWallFunction;
   const RowMoments moments{sums.row, sums.row + nx, sums.row + 2 * nx, sums.row + 3 * nx};
   StreamedChunk chunk;
+  CollidedChunk<Real> collided;
+  Real* const dst = p.write_back ? collided.f[0] : p.dst[0];
+  const std::ptrdiff_t dst_stride = p.write_back ? kRowChunk : p.dst_stride;
   double max_u2 = 0;
   for (int begin = 0; begin < nx; begin += kRowChunk) {
     const int end = std::min(nx, begin + kRowChunk);
+    const int dst_offset = p.write_back ? begin : 0;
     if constexpr (kWallFunction) wall_function_columns(p, begin, end, k, chunk);
     stream_chunk<kWallRow, kWallFunction>(p, nx, begin, end, k.conserve_mass, chunk);
     const int width = end - begin;
     const int whole = width < kLanes ? width : width - width % kLanes;
     max_u2 = std::max(max_u2, collide_columns<kOp, kLes, kForced, kWallFunction>(
-                                  chunk, begin, begin, whole, p.dst[0], p.dst_stride, k, moments));
+                                  chunk, begin, begin, whole, dst, dst_stride, dst_offset, k, moments));
     if (whole < width)
       max_u2 = std::max(max_u2, collide_columns<kOp, kLes, kForced, kWallFunction>(
-                                    chunk, begin, end - kLanes, kLanes, p.dst[0], p.dst_stride, k, moments));
+                                    chunk, begin, end - kLanes, kLanes, dst, dst_stride, dst_offset, k, moments));
+    if (p.write_back) write_back_chunk(p, nx, begin, end, collided);
   }
   for (int x = 0; x < nx; ++x) {
     sums.mass[x] += moments.mass[x];
@@ -516,6 +615,11 @@ PipeStepTotals PipeFluidSolver::step_on(Populations<Real>& pop) {
   const int nx = this->nx();
   const std::size_t plane = std::size_t(section_.n) * section_.n;
   const long layers = static_cast<long>(layer_begin_.size()) - 1;
+  // AA: a neighbour pass reads where the pull kernel reads and writes in
+  // place; a local pass reads each cell's slots opp(i) and writes slots i.
+  const bool aa = lattice_.streaming == StreamingScheme::kAa;
+  const bool local_pass = aa && streamed_in_place_;
+  if (aa) gather_pass_inputs(pop);
   double max_u2 = 0;
 #pragma omp parallel reduction(max : max_u2)
   {
@@ -548,24 +652,42 @@ PipeStepTotals PipeFluidSolver::step_on(Populations<Real>& pop) {
         plane_sums.bin_mass = plane_sums.bin_mx = nullptr;
       }
       RowPointers<Real> p;
+      p.write_back = aa && !local_pass;
 #pragma GCC unroll 32
       for (int i = 0; i < kQ3; ++i) {
         const Pull& pull = plan.pulls[i];
-        p.row1[i] = pop.current.direction(pull.dir1) + std::ptrdiff_t(pull.row1) * nx;
-        p.row2[i] = pop.current.direction(pull.dir2) + std::ptrdiff_t(pull.row2) * nx;
-        p.below1[i] = pop.ghost_below.data() + pull.dir1 * plane + pull.row1;
-        p.below2[i] = pop.ghost_below.data() + pull.dir2 * plane + pull.row2;
-        p.above1[i] = pop.ghost_above.data() + pull.dir1 * plane + pull.row1;
-        p.above2[i] = pop.ghost_above.data() + pull.dir2 * plane + pull.row2;
-        p.shift1[i] = pull.shift1;
-        p.shift2[i] = pull.shift2;
-        p.s1[i] = p.row1[i] + pull.shift1;
-        p.s2[i] = p.row2[i] + pull.shift2;
+        Real* const own = pop.current.direction(i) + std::ptrdiff_t(plan.row) * nx;
+        if (local_pass) {
+          // Every arriving f_i's first source is the cell's own slot opp(i).
+          Real* const arriving = pop.current.direction(L::opposite(i)) + std::ptrdiff_t(plan.row) * nx;
+          p.row1[i] = p.row2[i] = p.below1[i] = p.below2[i] = p.above1[i] = p.above2[i] = arriving;
+          p.shift1[i] = p.shift2[i] = 0;
+        } else {
+          Real* const first = pop.current.direction(pull.dir1) + std::ptrdiff_t(pull.row1) * nx;
+          p.row1[i] = p.primary[i] = first;
+          p.row2[i] = pop.current.direction(pull.dir2) + std::ptrdiff_t(pull.row2) * nx;
+          p.below1[i] = p.primary_below[i] = pop.ghost_below.data() + pull.dir1 * plane + pull.row1;
+          p.below2[i] = pop.ghost_below.data() + pull.dir2 * plane + pull.row2;
+          p.above1[i] = p.primary_above[i] = pop.ghost_above.data() + pull.dir1 * plane + pull.row1;
+          p.above2[i] = pop.ghost_above.data() + pull.dir2 * plane + pull.row2;
+          p.shift1[i] = pull.shift1;
+          p.shift2[i] = pull.shift2;
+        }
+        if (aa && plan.second_source[i] >= 0) {
+          const Real* const second = pop.second_sources.data() + std::size_t(plan.second_source[i]) * nx;
+          p.row2[i] = p.below2[i] = p.above2[i] = second;
+          p.shift2[i] = 0;
+        }
+        p.s1[i] = p.row1[i] + p.shift1[i];
+        p.s2[i] = p.row2[i] + p.shift2[i];
         p.a[i] = pull.a;
         p.b[i] = pull.b;
-        p.dst[i] = pop.next.direction(i) + std::ptrdiff_t(plan.row) * nx;
-        p.dst_stride = static_cast<std::ptrdiff_t>(pop.next.stride());
-        p.self[i] = pop.current.direction(i) + std::ptrdiff_t(plan.row) * nx;
+        // (The neighbour pass writes through primary instead.)
+        p.dst[i] = aa ? own : pop.next.direction(i) + std::ptrdiff_t(plan.row) * nx;
+        p.dst_stride = static_cast<std::ptrdiff_t>(aa ? pop.current.stride() : pop.next.stride());
+        p.self[i] = aa && plan.wall_self >= 0
+                        ? pop.wall_self.data() + (std::size_t(plan.wall_self) * kQ3 + i) * nx
+                        : own;
         p.wall_term[i] = plan.wall_term[i];
       }
       const double row_max_u2 =
@@ -578,8 +700,16 @@ PipeStepTotals PipeFluidSolver::step_on(Populations<Real>& pop) {
     }
   }
   }
-  pop.current.raw().swap(pop.next.raw());
-  exchange_halo_on(pop);
+  if (!aa) {
+    pop.current.raw().swap(pop.next.raw());
+    exchange_halo_on(pop);
+  } else if (local_pass) {
+    streamed_in_place_ = false;
+    exchange_halo_on(pop);
+  } else {
+    streamed_in_place_ = true;
+    return_ghost_writes_on(pop);
+  }
   // Each plane's sums over the layers in order, then the planes in global order
   // (axis_totals): the totals depend on neither the thread nor the rank count.
   // The largest u^2 rides along as a fifth column of the first plane; the
@@ -610,7 +740,68 @@ PipeStepTotals PipeFluidSolver::step_on(Populations<Real>& pop) {
 }
 
 void PipeFluidSolver::exchange_halo() {
-  std::visit([this](auto& pop) { exchange_halo_on(pop); }, populations_);
+  std::visit(
+      [this](auto& pop) {
+        if (streamed_in_place_)
+          return_ghost_writes_on(pop);
+        else
+          exchange_halo_on(pop);
+      },
+      populations_);
+}
+
+int PipeFluidSolver::streamed_row(int dir, int row) const {
+  const int n = section_.n;
+  int j = row % n + L::kC[dir][1], k = row / n + L::kC[dir][2];
+  if (lattice_.boundary == CrossSectionBoundary::kPeriodic) {
+    j = wrap_index(j, n);
+    k = wrap_index(k, n);
+  }
+  if (j < 0 || k < 0 || j >= n || k >= n || !is_fluid(j, k)) return -1;
+  return k * n + j;
+}
+
+PipeFluidSolver::Slot PipeFluidSolver::located(Slot s) const {
+  if (!streamed_in_place_) return s;
+  const int plan = plan_of_row_[s.row];
+  if (plan < 0) throw std::logic_error("PipeFluidSolver: a population of a solid row has no slot");
+  const Pull& first = fluid_rows_[plan].pulls[L::opposite(s.dir)];
+  return {first.dir1, first.row1, s.shift + first.shift1};
+}
+
+template <class Pop>
+auto& PipeFluidSolver::stored_at(Pop& pop, int n, int dir, int row, int x) {
+  const std::size_t ghost = std::size_t(dir) * n * n + row;
+  const int nx = pop.current.nx();
+  return x < 0 ? pop.ghost_below[ghost]
+               : x >= nx ? pop.ghost_above[ghost] : pop.current.direction(dir)[std::size_t(row) * nx + x];
+}
+
+template <class Real>
+void PipeFluidSolver::gather_row(const Populations<Real>& pop, Slot s, Real* out) const {
+  const Slot at = located(s);
+  const int nx = this->nx();
+  for (int x = 0; x < nx; ++x) out[x] = stored_at(pop, section_.n, at.dir, at.row, x + at.shift);
+}
+
+template <class Real>
+void PipeFluidSolver::gather_pass_inputs(Populations<Real>& pop) {
+  const int nx = this->nx();
+  const long sources = static_cast<long>(second_sources_.size());
+#pragma omp parallel for schedule(static)
+  for (long s = 0; s < sources; ++s) {
+    const SecondSource& source = second_sources_[s];
+    const Pull& pull = fluid_rows_[source.plan].pulls[source.dir];
+    gather_row(pop, {pull.dir2, pull.row2, pull.shift2}, pop.second_sources.data() + std::size_t(s) * nx);
+  }
+  if (!wall_function_) return;
+  const long rows = static_cast<long>(wall_self_plans_.size());
+#pragma omp parallel for schedule(static)
+  for (long w = 0; w < rows; ++w) {
+    const int row = fluid_rows_[wall_self_plans_[w]].row;
+    for (int i = 0; i < kQ3; ++i)
+      gather_row(pop, {i, row, 0}, pop.wall_self.data() + (std::size_t(w) * kQ3 + i) * nx);
+  }
 }
 
 template <class Real>
@@ -618,34 +809,68 @@ void PipeFluidSolver::exchange_halo_on(Populations<Real>& pop) {
   // Every pull of direction d reads column x - c_x(d) or x (plan_rows), so only
   // the five directions with c_x = +1 leave a slab through its top plane and the
   // five with c_x = -1 through its bottom one, of the fluid rows only: a fifth
-  // of the bytes of whole ghost planes. The buffers are doubles; a stored float
-  // survives float -> double -> float exactly.
+  // of the bytes of whole ghost planes.
   const int nx = this->nx();
   const std::size_t plane = std::size_t(section_.n) * section_.n;
-  std::size_t up = 0, down = 0;
-  for (int i = 0; i < kQ3; ++i) {
-    if (L::kC[i][0] == 0) continue;
-    for (const RowPlan& r : fluid_rows_) {
-      const Real* row = pop.current.direction(i) + std::size_t(r.row) * nx;
-      if (L::kC[i][0] > 0)
-        halo_send_above_[up++] = row[nx - 1];
-      else
-        halo_send_below_[down++] = row[0];
-    }
-  }
-  comm_.exchange_with_neighbours(halo_send_below_, halo_send_above_, halo_from_below_,
-                                 halo_from_above_);
-  up = down = 0;
-  for (int i = 0; i < kQ3; ++i) {
-    if (L::kC[i][0] == 0) continue;
-    for (const RowPlan& r : fluid_rows_) {
-      if (L::kC[i][0] > 0)
-        pop.ghost_below[i * plane + r.row] = static_cast<Real>(halo_from_below_[up++]);
-      else
-        pop.ghost_above[i * plane + r.row] = static_cast<Real>(halo_from_above_[down++]);
-    }
-  }
+  const HaloBuffers halo{halo_send_below_, halo_send_above_, halo_from_below_, halo_from_above_};
+  halo_round(
+      comm_, fluid_rows_, halo, true,
+      [&](int i, int row) -> double {
+        const Real* slots = pop.current.direction(i) + std::size_t(row) * nx;
+        return L::kC[i][0] > 0 ? slots[nx - 1] : slots[0];
+      },
+      [&](int i, int row, double v) {
+        (L::kC[i][0] > 0 ? pop.ghost_below : pop.ghost_above)[i * plane + row] = static_cast<Real>(v);
+      });
   if (lattice_.closed_ends) reflect_at_end_walls(pop);
+}
+
+template <class Real>
+void PipeFluidSolver::return_ghost_writes_on(Populations<Real>& pop) {
+  // The seam cells of the neighbour pass wrote into the ghost slots they read
+  // from (exchange_halo_on's), each the neighbour rank's slot, which the next
+  // local pass reads there. A ghost slot whose row streams into a solid row
+  // was read by no cell and goes nowhere; with closed ends nothing crosses
+  // the end walls (return_end_wall_reflections).
+  const int nx = this->nx();
+  const std::size_t plane = std::size_t(section_.n) * section_.n;
+  const bool from_above = !(lattice_.closed_ends && slab_.first + slab_.planes == slab_.global_planes);
+  const bool from_below = !(lattice_.closed_ends && slab_.first == 0);
+  const HaloBuffers halo{halo_send_below_, halo_send_above_, halo_from_below_, halo_from_above_};
+  halo_round(
+      comm_, fluid_rows_, halo, false,
+      [&](int i, int row) -> double {
+        return (L::kC[i][0] > 0 ? pop.ghost_below : pop.ghost_above)[i * plane + row];
+      },
+      [&](int i, int row, double v) {
+        if (streamed_row(i, row) < 0) return;
+        Real* const slots = pop.current.direction(i) + std::size_t(row) * nx;
+        if (L::kC[i][0] > 0 && from_above) slots[nx - 1] = static_cast<Real>(v);
+        if (L::kC[i][0] < 0 && from_below) slots[0] = static_cast<Real>(v);
+      });
+  if (lattice_.closed_ends) return_end_wall_reflections(pop);
+}
+
+template <class Real>
+void PipeFluidSolver::return_end_wall_reflections(Populations<Real>& pop) {
+  // The end cell read its f_i from the ghost slot reflect_at_end_walls filled
+  // with its own f_opp(i) and wrote its collided f_opp(i) there: the next
+  // local pass reads that half-way bounce-back in the cell's own slot opp(i).
+  const int nx = this->nx();
+  const std::size_t plane = std::size_t(section_.n) * section_.n;
+  const bool bottom = slab_.first == 0;
+  const bool top = slab_.first + slab_.planes == slab_.global_planes;
+  for (int i = 0; i < kQ3; ++i) {
+    const int cx = L::kC[i][0];
+    if (cx == 0 || (cx > 0 && !bottom) || (cx < 0 && !top)) continue;
+    const int column = cx > 0 ? 0 : nx - 1;
+    const std::vector<Real>& ghost = cx > 0 ? pop.ghost_below : pop.ghost_above;
+    Real* const arriving = pop.current.direction(L::opposite(i));
+    for (const RowPlan& r : fluid_rows_) {
+      const int cell_row = streamed_row(i, r.row);
+      if (cell_row >= 0) arriving[std::size_t(cell_row) * nx + column] = ghost[i * plane + r.row];
+    }
+  }
 }
 
 template <class Real>
@@ -666,25 +891,17 @@ void PipeFluidSolver::reflect_at_end_walls(Populations<Real>& pop) {
     std::vector<Real>& ghost = cx > 0 ? pop.ghost_below : pop.ghost_above;
     const Real* outgoing = pop.current.direction(L::opposite(i));
     for (const RowPlan& r : fluid_rows_) {
-      int j = r.row % n + L::kC[i][1], k = r.row / n + L::kC[i][2];
-      if (lattice_.boundary == CrossSectionBoundary::kPeriodic) {
-        j = wrap_index(j, n);
-        k = wrap_index(k, n);
-      }
-      if (j < 0 || k < 0 || j >= n || k >= n || !is_fluid(j, k)) continue;
-      ghost[i * plane + r.row] = outgoing[std::size_t(k * n + j) * nx + column];
+      const int cell_row = streamed_row(i, r.row);
+      if (cell_row >= 0) ghost[i * plane + r.row] = outgoing[std::size_t(cell_row) * nx + column];
     }
   }
 }
 
 template <class Real>
-double PipeFluidSolver::source(const Populations<Real>& pop, int n, int dir, int row, int x) {
-  const std::size_t ghost = std::size_t(dir) * n * n + row;
-  const int nx = pop.current.nx();
-  const Real stored = x < 0     ? pop.ghost_below[ghost]
-                      : x >= nx ? pop.ghost_above[ghost]
-                                : pop.current.direction(dir)[std::size_t(row) * nx + x];
-  return widened(stored, dir);
+double PipeFluidSolver::source(const Populations<Real>& pop, int dir, int row, int x) const {
+  // located() keeps the direction or takes its opposite, of the same weight.
+  const Slot at = located({dir, row, 0});
+  return widened(stored_at(pop, section_.n, at.dir, at.row, x + at.shift), dir);
 }
 
 template <class Real>
@@ -694,8 +911,8 @@ void PipeFluidSolver::pull_cell(const Populations<Real>& pop, const RowPlan& pla
 #pragma GCC unroll 32
   for (int i = 0; i < kQ3; ++i) {
     const Pull& pull = plan.pulls[i];
-    const double v1 = source(pop, section_.n, pull.dir1, pull.row1, x + pull.shift1);
-    const double v2 = source(pop, section_.n, pull.dir2, pull.row2, x + pull.shift2);
+    const double v1 = source(pop, pull.dir1, pull.row1, x + pull.shift1);
+    const double v2 = source(pop, pull.dir2, pull.row2, x + pull.shift2);
     f[i] = pull.a * v1 + pull.b * v2;
     gain += (pull.a - 1.0) * v1 + pull.b * v2;
   }
@@ -717,23 +934,32 @@ void PipeFluidSolver::streamed_populations(std::size_t cell, double (&f)[kQ3]) c
 }
 
 void PipeFluidSolver::cell_populations(std::size_t cell, double (&f)[kQ3]) const {
+  const int nx = this->nx();
+  const int row = static_cast<int>(cell / nx), x = static_cast<int>(cell % nx);
   std::visit(
       [&](const auto& pop) {
-        for (int i = 0; i < kQ3; ++i) f[i] = widened(pop.current.direction(i)[cell], i);
+        for (int i = 0; i < kQ3; ++i) f[i] = source(pop, i, row, x);
       },
       populations_);
 }
 
 void PipeFluidSolver::set_cell_populations(std::size_t cell, const double (&f)[kQ3]) {
+  const int nx = this->nx();
+  const int row = static_cast<int>(cell / nx), x = static_cast<int>(cell % nx);
   std::visit(
       [&](auto& pop) {
         using Real = std::remove_reference_t<decltype(*pop.current.direction(0))>;
-        for (int i = 0; i < kQ3; ++i) pop.current.direction(i)[cell] = store_population<Real, L>(f[i], i);
+        for (int i = 0; i < kQ3; ++i) {
+          const Slot at = located({i, row, 0});
+          stored_at(pop, section_.n, at.dir, at.row, x + at.shift) = store_population<Real, L>(f[i], i);
+        }
       },
       populations_);
 }
 
 const PipeLattice& PipeFluidSolver::current() const {
+  if (streamed_in_place_)
+    throw std::logic_error("PipeFluidSolver::current(): the AA lattice holds the streamed layout after an odd step");
   if (const auto* pop = std::get_if<Populations<double>>(&populations_)) return pop->current;
   throw std::logic_error("PipeFluidSolver::current(): the lattice stores float32 (fluid.precision)");
 }
@@ -743,7 +969,22 @@ PipeLattice& PipeFluidSolver::current() {
 }
 
 std::vector<double> PipeFluidSolver::stored_populations() const {
-  return std::visit([](const auto& pop) { return pop.current.unpadded(); }, populations_);
+  return std::visit(
+      [this](const auto& pop) {
+        std::vector<double> stored = pop.current.unpadded();
+        if (!streamed_in_place_) return stored;
+        // Solid rows hold rest in either layout; the fluid rows' slots move.
+        using Real = std::remove_cvref_t<decltype(pop.current.raw()[0])>;
+        const std::size_t nx = static_cast<std::size_t>(this->nx());
+        std::vector<Real> row(nx);
+        for (const RowPlan& plan : fluid_rows_)
+          for (int i = 0; i < kQ3; ++i) {
+            gather_row(pop, {i, plan.row, 0}, row.data());
+            std::copy(row.begin(), row.end(), stored.begin() + std::ptrdiff_t(i * cells() + plan.row * nx));
+          }
+        return stored;
+      },
+      populations_);
 }
 
 void PipeFluidSolver::restore_stored_populations(std::span<const double> stored) {
@@ -761,6 +1002,7 @@ void PipeFluidSolver::restore_stored_populations(std::span<const double> stored)
                          [](double v) { return static_cast<Real>(v); });
       },
       populations_);
+  streamed_in_place_ = false;
   exchange_halo();
 }
 

@@ -1,8 +1,9 @@
 // PipeFluidSolver: the D3Q19 fluid of the 3D pipe (docs/method.md section 9):
 // periodic along the axis x, inside a round wall with interpolated bounce-back
-// (or a periodic box, for verification), advanced by a fused pull
-// stream-collide kernel with the lattice-generic operators of
-// lattice_collision.hpp (OpenMP over the cross-section's layers of rows along x).
+// (or a periodic box, for verification), advanced by a fused stream-collide
+// kernel with the lattice-generic operators of lattice_collision.hpp (OpenMP
+// over the cross-section's layers of rows along x), pulling between two
+// lattices or in place in one (the AA pattern, streaming.hpp).
 // The lattice may be one slab of x-planes of a pipe split over ranks
 // (engine/core/axis_slabs.hpp): the populations that stream across a cut
 // arrive in ghost planes, and every total is summed plane by plane in global
@@ -23,6 +24,7 @@
 #include "engine/lbm/population_storage.hpp"
 #include "engine/lbm/pipe_wall_model.hpp"
 #include "engine/lbm/round_pipe_wall.hpp"
+#include "engine/lbm/streaming.hpp"
 
 namespace pf::lbm {
 
@@ -53,6 +55,9 @@ struct PipeLatticeParameters {
   // How the populations are stored (population_storage.hpp); the arithmetic
   // is float64 either way.
   PopulationPrecision precision = PopulationPrecision::kFloat64;
+  // kPull: two lattices; kAa: one, the AA pattern's alternating neighbour and
+  // local passes (docs/method.md section 9). The same bits either way.
+  StreamingScheme streaming = StreamingScheme::kPull;
 };
 
 // Sums over the fluid cells of one stream_collide() on all ranks, reduced in a fixed order.
@@ -82,6 +87,11 @@ class PipeFluidSolver {
   // Cell (x, j, k) of this rank's slab, as BasicPipeLattice::index.
   std::size_t index(int x, int j, int k) const { return (std::size_t(k) * n() + j) * nx() + x; }
   PopulationPrecision precision() const { return lattice_.precision; }
+  StreamingScheme streaming() const { return lattice_.streaming; }
+  // AA only: the last step was a neighbour pass, so the lattice holds the
+  // streamed layout (each post-collision population in the slot the next
+  // local pass reads it from) rather than the pull layout.
+  bool streamed_in_place() const { return streamed_in_place_; }
   std::size_t fluid_cells() const { return fluid_rows_.size() * std::size_t(nx()); }
   std::size_t global_fluid_cells() const { return fluid_rows_.size() * std::size_t(slab_.global_planes); }
   const PipeLatticeParameters& lattice() const { return lattice_; }
@@ -117,11 +127,14 @@ class PipeFluidSolver {
                               std::span<const double> uy, std::span<const double> uz);
 
   // Streams and collides the current field into the next one, then swaps and
-  // exchanges the ghost planes (collective over the ranks).
+  // exchanges the ghost planes (collective over the ranks); under AA one pass
+  // in the one lattice, then the exchange that pass needs.
   PipeStepTotals step();
 
-  // Fills the ghost planes from the neighbouring ranks' current populations;
-  // call it (on every rank) after writing current() directly.
+  // Fills the ghost planes from the neighbouring ranks' current populations
+  // (in the streamed layout: returns the ghost planes' populations to their
+  // owners); call it (on every rank) after writing current() or
+  // set_cell_populations().
   void exchange_halo();
 
   // The state the next collision sees: streamed moments with Guo's half-force shift.
@@ -142,15 +155,17 @@ class PipeFluidSolver {
   void set_cell_populations(std::size_t cell, const double (&f)[D3Q19::kQ]);
 
   // The float64 lattice itself, for tests that read or write it directly;
-  // under float32 storage these throw.
+  // under float32 storage or in the streamed layout these throw.
   const PipeLattice& current() const;
   PipeLattice& current();
   // This rank's current populations exactly as stored, direction by direction
   // without padding (19 x cells()): f_i under float64, f_i - w_i under float32
-  // (each a float widened exactly), for checkpoints and bit comparisons.
+  // (each a float widened exactly), for checkpoints and bit comparisons; in
+  // the pull layout whatever the scheme and pass.
   std::vector<double> stored_populations() const;
   // Replaces them (rounded to the storage type: exact for values that
   // stored_populations() gave) and exchanges the ghost planes (collective).
+  // Under AA the next step is then a neighbour pass.
   void restore_stored_populations(std::span<const double> stored);
 
  private:
@@ -171,17 +186,53 @@ class PipeFluidSolver {
     double wall_distance;
     std::array<double, 2> radial;
     std::array<double, D3Q19::kQ> wall_term;
+    // AA: the row's slot in Populations::second_sources for each population
+    // with a second source (b != 0), else -1; and in wall_self (-1: none).
+    std::array<int, D3Q19::kQ> second_source;
+    int wall_self;
   };
   // This rank's populations in one storage type: the pull kernel's two
-  // lattices and the planes below the slab (x = -1) and above it (x = nx()),
-  // index dir * n^2 + row, of which only the directions that stream across
-  // are filled. The ghost planes hold the neighbour rank's stored values, so
-  // that a seam cell reads the same bits on any number of ranks.
+  // lattices (AA: `next` stays empty) and the planes below the slab (x = -1)
+  // and above it (x = nx()), index dir * n^2 + row, of which only the
+  // directions that stream across are filled. The ghost planes hold the
+  // neighbour rank's stored values, so that a seam cell reads the same bits on
+  // any number of ranks.
+  // AA only, gathered before each pass (nx() values per slot): the second
+  // Bouzidi sources, which another cell overwrites during the pass, and the
+  // wall-function rows' own last populations (19 slots a row).
   template <class Real>
   struct Populations {
     BasicPipeLattice<Real> current, next;
     std::vector<Real> ghost_below, ghost_above;
+    std::vector<Real> second_sources, wall_self;
   };
+  // Post-collision population `dir` of the cells (row, x + shift) of a row,
+  // as the pull layout holds it.
+  struct Slot {
+    int dir, row, shift;
+  };
+  // Where the current layout holds it: itself in the pull layout; in the
+  // streamed layout, the slot the neighbour pass wrote it into (the first
+  // pull source of opp(dir) of the cell's row).
+  Slot located(Slot s) const;
+  // The cross-section row population `dir` of row `row` streams into, -1 if solid.
+  int streamed_row(int dir, int row) const;
+  // A second source of the AA kernel: fluid_rows_[plan]'s population `dir`.
+  struct SecondSource {
+    int plan, dir;
+  };
+  // AA: gathers every second source and wall-self row from the current layout.
+  template <class Real>
+  void gather_pass_inputs(Populations<Real>& pop);
+  // Copies the nx() stored values of `s` in the current layout to `out`.
+  template <class Real>
+  void gather_row(const Populations<Real>& pop, Slot s, Real* out) const;
+  // AA, after a neighbour pass: sends what the seam cells wrote into the
+  // ghost planes back to the planes they belong to (collective).
+  template <class Real>
+  void return_ghost_writes_on(Populations<Real>& pop);
+  template <class Real>
+  void return_end_wall_reflections(Populations<Real>& pop);
   void plan_rows();
   template <class Real>
   PipeStepTotals step_on(Populations<Real>& pop);
@@ -190,9 +241,14 @@ class PipeFluidSolver {
   // closed_ends: the ghost planes beyond x = 0 and x = nx as half-way bounce-back.
   template <class Real>
   void reflect_at_end_walls(Populations<Real>& pop);
-  // Population `dir` of lattice row `row` at local column x, -1 and nx() being the ghost planes.
+  // Post-collision population `dir` of lattice row `row` at local column x,
+  // -1 and nx() being the ghost planes, widened, from the current layout.
   template <class Real>
-  static double source(const Populations<Real>& pop, int n, int dir, int row, int x);
+  double source(const Populations<Real>& pop, int dir, int row, int x) const;
+  // The stored value at a slot of the lattice or a ghost plane (Pop: a
+  // Populations, const or not).
+  template <class Pop>
+  static auto& stored_at(Pop& pop, int n, int dir, int row, int x);
   template <class Real>
   void pull_cell(const Populations<Real>& pop, const RowPlan& plan, int x,
                  double (&f)[D3Q19::kQ]) const;
@@ -208,6 +264,9 @@ class PipeFluidSolver {
   SlabCommunicator& comm_;
   AxisSlab slab_;
   std::variant<Populations<double>, Populations<float>> populations_;
+  bool streamed_in_place_ = false;
+  std::vector<SecondSource> second_sources_;
+  std::vector<int> wall_self_plans_;  // AA with a wall function: the wall rows' plans
   std::vector<double> halo_send_below_, halo_send_above_, halo_from_below_, halo_from_above_;
   // fluid_rows_[layer_begin_[l] .. layer_begin_[l + 1]) share one k: the unit of
   // the OpenMP loop, each with its own per-plane sums (kSumsPerPlane x nx()).

@@ -71,19 +71,21 @@ Throughput measure_in_place_limit(int nx, int ny, double min_seconds) {
 }
 
 namespace {
-lbm::PipeLatticeParameters pipe_lattice(int nx, double diameter,
-                                        lbm::PopulationPrecision precision) {
+lbm::PipeLatticeParameters pipe_lattice(int nx, double diameter, lbm::PopulationPrecision precision,
+                                        lbm::StreamingScheme streaming) {
   lbm::PipeLatticeParameters p;
   p.nx = nx;
   p.diameter = diameter;
   p.precision = precision;
+  p.streaming = streaming;
   return p;
 }
 }  // namespace
 
 Throughput measure_pipe_fluid(int nx, double diameter, const lbm::CollisionParameters& collision,
-                              double min_seconds, lbm::PopulationPrecision precision) {
-  lbm::PipeFluidSolver solver(pipe_lattice(nx, diameter, precision), collision);
+                              double min_seconds, lbm::PopulationPrecision precision,
+                              lbm::StreamingScheme streaming) {
+  lbm::PipeFluidSolver solver(pipe_lattice(nx, diameter, precision, streaming), collision);
   lbm::PowerLawProfile profile;
   profile.centreline_velocity = 0.01;
   profile.perturbation = 1e-3;
@@ -100,6 +102,11 @@ Throughput measure_pipe_stream_limit(int nx, double diameter, double min_seconds
     stream_copy(a, b);
     std::swap(a.raw(), b.raw());
   });
+}
+
+Throughput measure_pipe_in_place_limit(int nx, double diameter, double min_seconds) {
+  lbm::PipeLattice a(nx, lbm::round_pipe_cross_section(diameter).n);
+  return time_steps(a.cells(), 1, min_seconds, [&] { stream_in_place(a); });
 }
 
 }  // namespace pf::perf

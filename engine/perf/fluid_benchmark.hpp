@@ -41,7 +41,10 @@ Throughput measure_in_place_limit(int nx, int ny, double min_seconds);
 inline constexpr double kPipeBytesPerCellUpdate = 2 * 19 * 8;
 Throughput measure_pipe_fluid(int nx, double diameter, const lbm::CollisionParameters& collision,
                               double min_seconds,
-                              lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64);
+                              lbm::PopulationPrecision precision = lbm::PopulationPrecision::kFloat64,
+                              lbm::StreamingScheme streaming = lbm::StreamingScheme::kPull);
 Throughput measure_pipe_stream_limit(int nx, double diameter, double min_seconds);
+// The same for the in-place limit of its 19 arrays (stream_in_place).
+Throughput measure_pipe_in_place_limit(int nx, double diameter, double min_seconds);
 
 }  // namespace pf::perf

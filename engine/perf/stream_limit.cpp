@@ -24,21 +24,31 @@ void stream_copy(const lbm::LbmField& in, lbm::LbmField& out) {
   }
 }
 
-void stream_in_place(lbm::LbmField& field) {
-  const int nx = field.nx();
-  const int ny = field.ny();
-  // The same nine side-by-side streams, each read and written back in place
-  // (one lattice, no write-allocate): the limit of an in-place scheme (AA
-  // pattern, esoteric twist). The sign flip keeps the store from being elided.
+namespace {
+
+// The kQ direction arrays of `rows` rows of nx cells side by side, each read
+// and written back in place (one lattice, no write-allocate): the limit of an
+// in-place scheme (AA pattern, esoteric twist). The sign flip keeps the store
+// from being elided.
+template <int kQ, class Lattice>
+void negate_in_place(Lattice& field, long rows, int nx) {
 #pragma omp parallel for schedule(static)
-  for (int y = 0; y < ny; ++y) {
-    double* row[lbm::kQ];
-    for (int i = 0; i < lbm::kQ; ++i) row[i] = field.direction(i) + static_cast<std::ptrdiff_t>(y) * nx;
+  for (long r = 0; r < rows; ++r) {
+    double* row[kQ];
+    for (int i = 0; i < kQ; ++i) row[i] = field.direction(i) + r * nx;
 #pragma omp simd
     for (int x = 0; x < nx; ++x) {
-      for (int i = 0; i < lbm::kQ; ++i) row[i][x] = -row[i][x];
+      for (int i = 0; i < kQ; ++i) row[i][x] = -row[i][x];
     }
   }
+}
+
+}  // namespace
+
+void stream_in_place(lbm::LbmField& field) { negate_in_place<lbm::kQ>(field, field.ny(), field.nx()); }
+
+void stream_in_place(lbm::PipeLattice& field) {
+  negate_in_place<lbm::D3Q19::kQ>(field, static_cast<long>(field.n()) * field.n(), field.nx());
 }
 
 void stream_copy(const lbm::PipeLattice& in, lbm::PipeLattice& out) {

@@ -19,5 +19,8 @@ void stream_in_place(lbm::LbmField& field);
 // The 3D pipe's limit: its 19 direction arrays copied side by side, in
 // parallel over rows along the axis; 2 * 19 * 8 bytes per cell.
 void stream_copy(const lbm::PipeLattice& in, lbm::PipeLattice& out);
+// Its in-place limit (the 3D AA pattern's): the 19 arrays of one lattice read
+// and written back, the same 2 * 19 * 8 bytes per cell without a second lattice.
+void stream_in_place(lbm::PipeLattice& field);
 
 }  // namespace pf::perf

@@ -49,6 +49,7 @@ lbm::PipeLatticeParameters pipe_lattice(const SimulationConfig& c) {
   p.boundary = lbm::CrossSectionBoundary::kRoundPipe;
   p.diameter = c.pipe.diameter_m / c.lattice.dx_m;
   p.precision = c.fluid.precision;
+  p.streaming = c.fluid.streaming;
   return p;
 }
 
@@ -67,7 +68,9 @@ PipeLatticeSize pipe_lattice_size(const SimulationConfig& config) {
   s.diameter = diameter;
   const double population_bytes =
       config.fluid.precision == lbm::PopulationPrecision::kFloat32 ? sizeof(float) : sizeof(double);
-  const double bytes_per_cell = 2 * lbm::D3Q19::kQ * population_bytes + 4 * sizeof(double);
+  // Pull: two lattices; AA: one.
+  const double lattices = config.fluid.streaming == lbm::StreamingScheme::kAa ? 1 : 2;
+  const double bytes_per_cell = lattices * lbm::D3Q19::kQ * population_bytes + 4 * sizeof(double);
   s.bytes = along * across * across * bytes_per_cell;
   constexpr double kMaxCells = 1e15;
   if (!(along * across * across < kMaxCells)) return s;  // nx, n and cells stay 0

@@ -34,9 +34,9 @@ struct PipeLatticeSize {
   int n = 0;               // cells along y and z (the circle plus one solid layer each side)
   double diameter = 0;     // D / dx
   std::size_t cells = 0;   // nx n^2
-  // Two population lattices of 19 values per cell (doubles, or floats under
-  // fluid.precision: float32) plus the output pass's four macroscopic fields
-  // (PipeMacroscopic, doubles).
+  // Two population lattices of 19 values per cell (one under fluid.streaming:
+  // aa; doubles, or floats under fluid.precision: float32) plus the output
+  // pass's four macroscopic fields (PipeMacroscopic, doubles).
   double bytes = 0;
 };
 // Sizes beyond 1e15 cells leave nx, n and cells at 0 (bytes and diameter still say how large).

@@ -1,6 +1,10 @@
-// Initial states for the 3D pipe's tests: a seeded random flow about a mean.
+// Initial states for the 3D pipe's tests: a seeded random flow about a mean;
+// and the count of differing values of a bit-for-bit comparison.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -23,6 +27,14 @@ inline void initialize_perturbed_flow(PipeFluidSolver& solver, std::uint64_t see
     uz[c] = noise(rng);
   }
   solver.initialize_equilibrium(rho, ux, uy, uz);
+}
+
+// How many values of a and b differ (and a failure if their sizes do).
+inline std::size_t differing(const std::vector<double>& a, const std::vector<double>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) count += a[k] != b[k];
+  return count;
 }
 
 }  // namespace pf::lbm::testing

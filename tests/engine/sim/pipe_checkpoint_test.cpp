@@ -191,30 +191,8 @@ TEST(PipeCheckpoint, ForeignSceneOtherLatticeAndDamageAreRefused) {
   EXPECT_EQ(fresh.step_count(), 0);
 }
 
-// Spheres in a pumped pipe, 16 cells across, 24 along (cut between the two
-// ranks' slabs): two side by side across the bottom, which the curved wall
-// presses together (a pair contact and two wall contacts, springs loaded as
-// one is pushed along), and one thrown up off the bottom, which saltates; the
-// statistics are sampled every 5 steps.
-SimulationConfig sphere_pipe() {
-  // The small pumped pipe's LES and pump, wider, at tau0 = 0.8 and with the near-wall model.
-  SimulationConfig c = testing::small_pumped_pipe(0.024);
-  c.pipe.diameter_m = 0.016;
-  c.lattice.dt_s = 1e-3;
-  c.fluid.viscosity_m2_s = 1e-4;
-  c.fluid.wall_model = lbm::WallModel::kMixingLength;
-  c.initial_flow.velocity_m_s = 0.02;
-  c.drive.target_bulk_velocity_m_s = 0.02;
-  c.drive.response_time_s = 0.05;
-  c.particles.layout = ParticleLayout::kExplicit;
-  c.particles.contact.rolling_model = dem::RollingResistanceModel::elastic_plastic;
-  c.particles.contact.rolling_friction = 0.1;
-  const double d = 0.006;
-  // Centres R - r = 5 mm from the axis, 3 mm either side of the mid-plane: 6 mm apart.
-  c.particles.disks = {{0.006, 0.004, d, 0.01, 0, 0.003}, {0.006, 0.004, d, 0, 0, -0.003},
-                       {0.016, 0.006, d, 0, 0.05, 0.001, 0.01}};
-  return c;
-}
+// Their statistics are sampled every 5 steps.
+SimulationConfig sphere_pipe() { return testing::pumped_pipe_with_spheres(); }
 
 struct SphereOutcome {
   Outcome fluid;

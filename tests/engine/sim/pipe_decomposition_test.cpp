@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/sim/pipe_simulation.hpp"
+#include "tests/engine/lbm/pipe_test_flows.hpp"
 #include "tests/engine/lbm/thread_ring_communicator.hpp"
 #include "tests/engine/sim/pipe_test_configs.hpp"
 
@@ -63,12 +64,7 @@ PipeState run_on(int ranks, lbm::WallModel model = lbm::WallModel::kNone,
   return state;
 }
 
-std::size_t differing(const std::vector<double>& a, const std::vector<double>& b) {
-  EXPECT_EQ(a.size(), b.size());
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) count += a[i] != b[i];
-  return count;
-}
+using lbm::testing::differing;
 
 void expect_bit_identical(const PipeState& one, const PipeState& many) {
   EXPECT_EQ(differing(one.populations, many.populations), 0u);

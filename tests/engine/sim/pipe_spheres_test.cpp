@@ -375,7 +375,7 @@ TEST(PipeSpheres, FluidInsideASphereStartsWithItsVelocity) {
     EXPECT_LE(m.ux[k], v_lattice * (1 + 1e-12));
   }
   const Eigen::Vector3d centre = s.spheres()->spheres()[0].position_m / kDx;
-  const std::size_t centre_cell = s.fluid().current().index(
+  const std::size_t centre_cell = s.fluid().index(
       static_cast<int>(centre.x()), static_cast<int>(centre.y()), static_cast<int>(centre.z()));
   EXPECT_NEAR(m.ux[centre_cell], v_lattice, 1e-12 * v_lattice);
   const double volume = std::numbers::pi / 6 * std::pow(kDiameter / kDx, 3);
@@ -417,7 +417,7 @@ TEST(PipeSpheres, FluidAtTheBeadTopIsTheMidPlaneRowOverUncoveredCells) {
   for (int x = 0; x < s.fluid().nx(); ++x)
     for (int k : {n / 2 - 1, n / 2}) {
       if (imb::sphere_cell_fraction(x - centre.x(), j - centre.y(), k - centre.z(), r) > 0) continue;
-      sum += m.ux[s.fluid().current().index(x, j, k)];
+      sum += m.ux[s.fluid().index(x, j, k)];
       ++cells;
     }
   const double expected = s.units().velocity_to_si(sum / cells);
