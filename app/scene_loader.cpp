@@ -94,7 +94,7 @@ void read_lattice(MapReader r, sim::LatticeConfig& lattice) {
   lattice.thickness_m = r.number("thickness_m", lattice.dx_m, positive("m"));
 }
 
-void read_fluid(MapReader r, sim::FluidConfig& fluid, sim::Geometry geometry) {
+void read_fluid(MapReader r, sim::FluidConfig& fluid) {
   fluid.density_kg_m3 = r.number("density_kg_m3", fluid.density_kg_m3, positive("kg/m^3"));
   fluid.viscosity_m2_s = r.number("viscosity_m2_s", fluid.viscosity_m2_s, positive("m^2/s"));
   fluid.collision = static_cast<lbm::CollisionOperator>(
@@ -103,11 +103,9 @@ void read_fluid(MapReader r, sim::FluidConfig& fluid, sim::Geometry geometry) {
       r.number("smagorinsky_constant", fluid.smagorinsky_constant, between(0.0, 1.0, ""));
   fluid.wall_model = static_cast<lbm::WallModel>(
       r.choice("wall_model", {"none", "mixing_length"}, static_cast<int>(fluid.wall_model)));
-  // Each geometry's default is its faster kernel in `pipeflow bench` (bench/README.md).
-  const lbm::StreamingScheme fastest =
-      geometry == sim::Geometry::kPipe3d ? lbm::StreamingScheme::kPull : fluid.streaming;
+  // The default (aa) is the faster kernel in `pipeflow bench` in 2D and 3D (bench/README.md).
   fluid.streaming = static_cast<lbm::StreamingScheme>(
-      r.choice("streaming", {"pull", "aa"}, static_cast<int>(fastest)));
+      r.choice("streaming", {"pull", "aa"}, static_cast<int>(fluid.streaming)));
   fluid.precision = static_cast<lbm::PopulationPrecision>(
       r.choice("precision", {"float64", "float32"}, static_cast<int>(fluid.precision)));
 }
@@ -396,7 +394,7 @@ Scene read_scene(YAML::Node root, const std::string& file, const std::vector<Sce
         static_cast<sim::Geometry>(r.choice("geometry", {"channel2d", "pipe3d"}, 0));
     read_pipe(r.section("pipe"), scene.simulation.pipe);
     read_lattice(r.section("lattice"), scene.simulation.lattice);
-    read_fluid(r.section("fluid"), scene.simulation.fluid, scene.simulation.geometry);
+    read_fluid(r.section("fluid"), scene.simulation.fluid);
     read_initial_flow(r.section("initial_flow"), scene.simulation.initial_flow);
     read_drive(r.section("drive"), scene.simulation.drive);
     read_particles(r.section("particles"), scene.simulation.particles, scene.simulation.geometry);

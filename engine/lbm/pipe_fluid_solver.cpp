@@ -343,7 +343,9 @@ constexpr int kRowChunk = 128;
 // columns are collided in whole blocks of kLanes, and a remainder as one more
 // block that ends at the chunk's end, so that no column goes through the
 // scalar remainder loop: a column collided twice reads the same streamed
-// values and writes the same bits (the pull kernel writes the other lattice).
+// values and writes the same bits (the pull kernel writes the other lattice,
+// AA's local pass slots the chunk has already streamed, its neighbour pass a
+// buffer).
 constexpr int kLanes = 8;
 
 struct StreamedChunk {
@@ -464,14 +466,14 @@ void write_back_chunk(const RowPointers<Real>& p, int nx, int begin, int end,
                       const CollidedChunk<Real>& collided) {
 #pragma GCC unroll 1
   for (int i = 0; i < kQ3; ++i) {
-    const Real* const from = collided.f[L::opposite(i)] - begin;
+    const Real* const from = collided.f[L::opposite(i)];
     const int shift = p.shift1[i];
     Real* const to = p.primary[i] + shift;
     const int inner_begin = std::max(begin, -shift), inner_end = std::max(inner_begin, std::min(end, nx - shift));
-    for (int x = begin; x < inner_begin; ++x) *p.primary_below[i] = from[x];
+    for (int x = begin; x < inner_begin; ++x) *p.primary_below[i] = from[x - begin];
 #pragma omp simd
-    for (int x = inner_begin; x < inner_end; ++x) to[x] = from[x];
-    for (int x = inner_end; x < end; ++x) *p.primary_above[i] = from[x];
+    for (int x = inner_begin; x < inner_end; ++x) to[x] = from[x - begin];
+    for (int x = inner_end; x < end; ++x) *p.primary_above[i] = from[x - begin];
   }
 }
 

@@ -1,8 +1,9 @@
 // `pipeflow check` and `pipeflow run` of a 3D pipe scene (geometry: pipe3d):
 // the run writes flow.csv and summary.json with the D3Q19 lattice's size;
 // check states the memory a scene needs and refuses one that would not fit
-// (the bytes are 2 x 19 + 4 doubles per lattice cell, or 2 x 19 floats + 4
-// doubles under fluid.precision: float32: pipe_simulation.hpp),
+// (the bytes are 19 + 4 doubles per lattice cell under the default AA
+// streaming, 2 x 19 + 4 under fluid.streaming: pull, and floats for the
+// populations under fluid.precision: float32: pipe_simulation.hpp),
 // what pipe3d does not carry is refused with the key named, and spheres write
 // the particle outputs of 2D disks.
 #include <gtest/gtest.h>
@@ -69,13 +70,17 @@ TEST(CliPipe3d, CheckStatesTheMemoryNeeded) {
   const std::string scene = write_temp_file("check_pipe3d.yaml", kSmallPipe);
   const auto r = run_pipeflow("check " + scene);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  // 10^3 cells x 42 doubles x 8 bytes.
+  // 10^3 cells x 23 doubles x 8 bytes: one lattice (AA, the default).
   EXPECT_NE(r.output.find("10 x 10 x 10 D3Q19 lattice"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("336000 bytes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("184000 bytes"), std::string::npos) << r.output;
+  // 10^3 cells x 42 doubles x 8 bytes: the pull kernel's two lattices.
+  const auto pull = run_pipeflow("check " + scene + " --set fluid.streaming=pull");
+  ASSERT_EQ(pull.exit_code, 0) << pull.output;
+  EXPECT_NE(pull.output.find("336000 bytes"), std::string::npos) << pull.output;
 }
 
 TEST(CliPipe3d, CheckRefusesALatticeThatDoesNotFitInMemory) {
-  // dx = 20 um: 1000 x 802 x 802 cells need 2.16e11 bytes, beyond the machines this runs
+  // dx = 20 um: 1000 x 802 x 802 cells need 1.18e11 bytes, beyond the machines this runs
   // on; dt is lowered with dx so that only the memory is wrong.
   const std::string scene = write_temp_file("huge_pipe3d.yaml", kSmallPipe);
   const auto r = run_pipeflow("check " + scene + " --set lattice.dx_m=2e-5 --set lattice.dt_s=1e-6");
@@ -83,16 +88,16 @@ TEST(CliPipe3d, CheckRefusesALatticeThatDoesNotFitInMemory) {
   EXPECT_NE(r.output.find("lattice: dx_m = 2e-05 gives a 1000 x 802 x 802 D3Q19 lattice"),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("216116544000 bytes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("118349536000 bytes"), std::string::npos) << r.output;
 }
 
-// Float32 storage halves the populations' bytes: 10^3 cells x (38 x 4 + 4 x 8) bytes. A
+// Float32 storage halves the populations' bytes: 10^3 cells x (19 x 4 + 4 x 8) bytes. A
 // water-only run takes it, and so does a scene with spheres.
 TEST(CliPipe3d, TakesFloat32Storage) {
   const std::string scene = write_temp_file("float32_pipe3d.yaml", kSmallPipe);
   const auto check = run_pipeflow("check " + scene + " --set fluid.precision=float32");
   ASSERT_EQ(check.exit_code, 0) << check.output;
-  EXPECT_NE(check.output.find("184000 bytes"), std::string::npos) << check.output;
+  EXPECT_NE(check.output.find("108000 bytes"), std::string::npos) << check.output;
   const std::string out = scene + ".run";
   const auto run = run_pipeflow("run " + scene + " --quiet --set fluid.precision=float32 --out " + out);
   ASSERT_EQ(run.exit_code, 0) << run.output;
