@@ -182,12 +182,16 @@ INSTANTIATE_TEST_SUITE_P(
 // Mass as the pull kernel keeps it (docs/method.md section 9: to round-off with
 // the mass correction): 400 AA steps of the forced LES flow in the Bouzidi
 // pipe, float64, within 1e-12 of the start (the pull kernel's conservation
-// test allows 1e-10 over 10 000 steps).
+// test allows 1e-10 over 10 000 steps). On one thread: on a busy machine two
+// threads' barriers cost this small lattice seconds.
 TEST(PipeAaStreamingMass, IsConservedToRoundOff) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
   PipeAaRun aa(Case{"", kRound, WallRule::kInterpolated, false, 0.14, 1e-5, kF64, false},
                StreamingScheme::kAa);
   const Observed start = aa.run(1);
   const Observed end = aa.run(399);
+  omp_set_num_threads(before);
   EXPECT_NEAR(end.totals.back().mass / start.totals.front().mass, 1.0, 1e-12);
 }
 
