@@ -103,6 +103,7 @@ void read_fluid(MapReader r, sim::FluidConfig& fluid) {
       r.number("smagorinsky_constant", fluid.smagorinsky_constant, between(0.0, 1.0, ""));
   fluid.wall_model = static_cast<lbm::WallModel>(
       r.choice("wall_model", {"none", "mixing_length"}, static_cast<int>(fluid.wall_model)));
+  // The default (aa) is the faster kernel in `pipeflow bench` in 2D and 3D (bench/README.md).
   fluid.streaming = static_cast<lbm::StreamingScheme>(
       r.choice("streaming", {"pull", "aa"}, static_cast<int>(fluid.streaming)));
   fluid.precision = static_cast<lbm::PopulationPrecision>(
