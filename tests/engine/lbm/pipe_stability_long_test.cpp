@@ -73,6 +73,10 @@ StabilityOutcome run_case(const PipeStabilityCase& c) {
       return out;
     }
     out.worst = std::max(out.worst, ratio);
+    // A run longer than the table's 5000 steps reports its course, so that a slow rise (an
+    // instability) can be told from the fluctuations of a flow turning turbulent.
+    if (c.steps > kSteps && (s + 1) % 2500 == 0)
+      std::printf("  step %d: max|u| / U_max = %.4f now, %.4f so far\n", s + 1, ratio, out.worst);
   }
   return out;
 }
