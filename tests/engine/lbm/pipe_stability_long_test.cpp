@@ -178,7 +178,10 @@ INSTANTIATE_TEST_SUITE_P(
                       PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 2.0, kDx,
                                         PopulationPrecision::kFloat64, kOneSecondSteps},
                       PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 3.0, kDx,
-                                        PopulationPrecision::kFloat64, kOneSecondSteps}),
+                                        PopulationPrecision::kFloat64, kOneSecondSteps},
+                      // 2 m/s rose from 1.000 to 1.052 over its last 5000 steps: where it goes on.
+                      PipeStabilityCase{kDefault.collision, kDefault.smagorinsky_constant, 2.0, kDx,
+                                        PopulationPrecision::kFloat64, 3 * kOneSecondSteps / 2}),
     case_name);
 
 }  // namespace
