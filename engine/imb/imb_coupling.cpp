@@ -1,8 +1,6 @@
 // Immersed moving boundary coupling (see imb_coupling.hpp).
 #include "engine/imb/imb_coupling.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -39,87 +37,9 @@ bool same_cells(const std::vector<Cover>& a, const std::vector<Cover>& b) {
   return true;
 }
 
-// What the solid term of one covered cell k reads, besides the populations.
-struct SolidTermInputs {
-  const double* weight;
-  const double* rho;
-  const double* ux;
-  const double* uy;
-  const double* us_x;
-  const double* us_y;
-};
-
-// Blends the solid term into cell k's post-collision populations and returns
-// the momentum it gave the fluid. Population i of cell k is element
-// collided_at[i][k] of `collided`, or with kContiguous, element k of
-// run_out[i]: within a run whose populations lie side by side the loop then
-// loads and stores with unit stride instead of gathering and scattering.
-// Real is the fluid's storage type (lbm::load_population).
-template <class Real, bool kContiguous>
-inline void apply_solid_term(const SolidTermInputs& in, const double* const (&streamed)[lbm::kQ],
-                             Real* collided, const std::int64_t* const (&collided_at)[lbm::kQ],
-                             Real* const (&run_out)[lbm::kQ], long k, double& gained_x, double& gained_y) {
-  const double weight = in.weight[k];
-  double gx = 0, gy = 0;
-#pragma GCC unroll 9
-  for (int i = 0; i < lbm::kQ; ++i) {
-    const int o = lbm::kOpposite[i];
-    const double f_i = streamed[i][k], f_o = streamed[o][k];
-    const double omega_s = f_o - f_i + lbm::equilibrium(i, in.rho[k], in.us_x[k], in.us_y[k]) -
-                           lbm::equilibrium(o, in.rho[k], in.ux[k], in.uy[k]);
-    // It already holds the fluid kernel's post-collision value of this cell.
-    Real& out = kContiguous ? run_out[i][k] : collided[collided_at[i][k]];
-    out = lbm::store_population<Real>(
-        (1.0 - weight) * lbm::load_population(out, i) + weight * (f_i + omega_s), i);
-    gx += weight * omega_s * lbm::kCx[i];
-    gy += weight * omega_s * lbm::kCy[i];
-  }
-  gained_x = gx;
-  gained_y = gy;
-}
-
-// Runs shorter than this are blended by the indexed loop, batched with their
-// neighbours: a dense bed's runs of a few cells would cost the unit-stride
-// loop more in prologues and epilogues than it saves on the gathers.
-inline constexpr long kContiguousRunMin = 16;
-
-// The solid term over the captured cells' slots [begin, end), through collided_at.
-template <class Real>
-void apply_solid_term_indexed(const SolidTermInputs& in, const double* const (&streamed)[lbm::kQ],
-                              Real* collided, const std::int64_t* const (&collided_at)[lbm::kQ],
-                              long begin, long end, double* gained_x, double* gained_y) {
-  Real* const unused[lbm::kQ] = {};
-#pragma omp simd
-  for (long k = begin; k < end; ++k)
-    apply_solid_term<Real, false>(in, streamed, collided, collided_at, unused, k, gained_x[k], gained_y[k]);
-}
-
-// The same over one run's slots [begin, end) if its collided populations lie
-// side by side (returns false and does nothing otherwise).
-template <class Real>
-bool apply_solid_term_contiguous(const SolidTermInputs& in, const double* const (&streamed)[lbm::kQ],
-                                 Real* collided, const std::int64_t* const (&collided_at)[lbm::kQ],
-                                 long begin, long end, double* gained_x, double* gained_y) {
-  Real* run_out[lbm::kQ];
-  for (int i = 0; i < lbm::kQ; ++i) {
-    if (collided_at[i][end - 1] - collided_at[i][begin] != end - 1 - begin) return false;
-    run_out[i] = collided + collided_at[i][begin] - begin;
-  }
-#pragma omp simd
-  for (long k = begin; k < end; ++k)
-    apply_solid_term<Real, true>(in, streamed, collided, collided_at, run_out, k, gained_x[k], gained_y[k]);
-  return true;
-}
-
 enum BodyChange : char { kUnmoved = 0, kMovedWithinItsCells = 1, kCellsChanged = 2 };
 
 }  // namespace
-
-double imb_weight(Weighting weighting, double solid_fraction, double tau) {
-  if (weighting == Weighting::kSolidFraction) return solid_fraction;
-  const double t = tau - 0.5;
-  return solid_fraction * t / ((1.0 - solid_fraction) + t);
-}
 
 ImbCoupling::ImbCoupling(int nx, int ny, const ImbParameters& parameters, lbm::BoundaryY boundary)
     : nx_(nx),
@@ -206,10 +126,51 @@ void ImbCoupling::map(std::span<const SolidBody> bodies) {
 
 void ImbCoupling::map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid) {
   map(bodies);
-  if (captured_by_ == &fluid && captured_generation_ == generation_) return;
-  fluid.set_captured_cells(cells_);
-  captured_by_ = &fluid;
-  captured_generation_ = generation_;
+  if (covered_by_ != &fluid || covered_generation_ != generation_ || fluid.covered().size() != cells_.size()) {
+    fluid.set_covered_cells(cells_);
+    covered_by_ = &fluid;
+    covered_generation_ = generation_;
+  }
+  lbm::CoveredCells& covered = fluid.covered();
+  covered.set_weighting(parameters_.weighting);
+  double* const fraction = covered.solid_fraction();
+  double* const velocity_x = covered.solid_velocity_x();
+  double* const velocity_y = covered.solid_velocity_y();
+  const auto cover_velocity = [&](const Cover& cover, double& vx, double& vy) {
+    vx = vy = 0;
+    if (cover.body == kStaticSolid) return;  // at rest
+    const SolidBody& b = bodies[cover.body];
+    vx = b.vx;
+    vy = b.vy;
+    if (parameters_.solid_velocity == SolidVelocity::kWithRotation) {
+      vx -= b.omega * cover.ry;
+      vy += b.omega * cover.rx;
+    }
+  };
+  // Per cell, the solid velocity is the fraction-weighted mean over the bodies
+  // in it (one body for all but a few cells, whose velocity is the cell's).
+  const std::size_t n = cells_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    fraction[k] = solid_fraction_[cells_[k]];
+    if (cell_starts_[k + 1] - cell_starts_[k] == 1) {
+      cover_velocity(covers_[cell_starts_[k]], velocity_x[k], velocity_y[k]);
+      continue;
+    }
+    double us_x = 0, us_y = 0, covered_fraction = 0;
+    for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) {
+      double vx, vy;
+      cover_velocity(covers_[c], vx, vy);
+      covered_fraction += covers_[c].fraction;
+      us_x += covers_[c].fraction * vx;
+      us_y += covers_[c].fraction * vy;
+    }
+    const double inv_covered = 1.0 / covered_fraction;
+    velocity_x[k] = us_x * inv_covered;
+    velocity_y[k] = us_y * inv_covered;
+  }
+  mapped_motion_.resize(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    mapped_motion_[b] = {bodies[b].vx, bodies[b].vy, bodies[b].omega};
 }
 
 namespace {
@@ -331,118 +292,40 @@ void ImbCoupling::blend_solid_velocity(std::span<const SolidBody> bodies, std::s
   }
 }
 
-void ImbCoupling::collide(lbm::FluidSolver& fluid, std::span<const SolidBody> bodies,
+void ImbCoupling::collide(const lbm::FluidSolver& fluid, std::span<const SolidBody> bodies,
                           std::vector<BodyLoad>& loads) const {
-  using lbm::kQ;
-  const lbm::CapturedCells& captured = fluid.captured();
-  const bool captured_here = captured.size() == cells_.size() &&
-                             (cells_.empty() || (captured.cells().front() == cells_.front() &&
-                                                 captured.cells().back() == cells_.back()));
-  if (!captured_here)
+  const lbm::CoveredCells& covered = fluid.covered();
+  const bool covered_here = covered_by_ == &fluid && covered_generation_ == generation_ &&
+                            covered.size() == cells_.size() && mapped_motion_.size() == bodies.size();
+  if (!covered_here)
     throw std::logic_error(
-        "ImbCoupling::collide: the fluid did not capture the covered cells; call "
+        "ImbCoupling::collide: the fluid does not hold these bodies' covered cells; call "
         "map(bodies, fluid) before its stream_collide()");
-  const long groups = static_cast<long>(cells_.size());
-  solid_velocity_x_.resize(groups);
-  solid_velocity_y_.resize(groups);
-  weight_.resize(groups);
-  exchange_x_.resize(groups);
-  exchange_y_.resize(groups);
-  // Per cell, the weight B and the solid velocity: the fraction-weighted mean
-  // over the bodies in it (one body for all but a few cells).
-  for (long k = 0; k < groups; ++k) {
-    const double eps = solid_fraction_[cells_[k]];
-    // A fully covered cell has B = 1 under either weighting; elsewhere B
-    // depends on the local (LES) relaxation time the kernel used.
-    weight_[k] = eps < 1.0 ? imb_weight(parameters_.weighting, eps, captured.tau()[k]) : 1.0;
-    const auto cover_velocity = [&](const Cover& cover, double& vx, double& vy) {
-      vx = vy = 0;
-      if (cover.body == kStaticSolid) return;  // at rest
-      const SolidBody& b = bodies[cover.body];
-      vx = b.vx;
-      vy = b.vy;
-      if (parameters_.solid_velocity == SolidVelocity::kWithRotation) {
-        vx -= b.omega * cover.ry;
-        vy += b.omega * cover.rx;
-      }
-    };
-    // Most cells have one cover, whose velocity is the cell's: no mean to divide.
-    if (cell_starts_[k + 1] - cell_starts_[k] == 1) {
-      cover_velocity(covers_[cell_starts_[k]], solid_velocity_x_[k], solid_velocity_y_[k]);
-      continue;
-    }
-    double us_x = 0, us_y = 0, covered = 0;
-    for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) {
-      double vx, vy;
-      cover_velocity(covers_[c], vx, vy);
-      covered += covers_[c].fraction;
-      us_x += covers_[c].fraction * vx;
-      us_y += covers_[c].fraction * vy;
-    }
-    const double inv_covered = 1.0 / covered;
-    solid_velocity_x_[k] = us_x * inv_covered;
-    solid_velocity_y_[k] = us_y * inv_covered;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const Motion& m = mapped_motion_[b];
+    if (m.vx != bodies[b].vx || m.vy != bodies[b].vy || m.omega != bodies[b].omega)
+      throw std::logic_error(
+          "ImbCoupling::collide: a body's velocity changed after map(bodies, fluid); the fluid "
+          "collided with the mapped one");
   }
-  // The solid term for all covered cells at once, from the kernel's capture.
-  const std::int64_t* const collided_at[kQ] = {
-      captured.collided_at(0), captured.collided_at(1), captured.collided_at(2),
-      captured.collided_at(3), captured.collided_at(4), captured.collided_at(5),
-      captured.collided_at(6), captured.collided_at(7), captured.collided_at(8)};
-  const double* const streamed[kQ] = {captured.streamed(0), captured.streamed(1), captured.streamed(2),
-                                      captured.streamed(3), captured.streamed(4), captured.streamed(5),
-                                      captured.streamed(6), captured.streamed(7), captured.streamed(8)};
-  const SolidTermInputs in{weight_.data(), captured.rho(), captured.ux(), captured.uy(),
-                           solid_velocity_x_.data(), solid_velocity_y_.data()};
-  double* const gained_x = exchange_x_.data();
-  double* const gained_y = exchange_y_.data();
-  // Long runs whose populations lie side by side with unit stride, the rest
-  // batched into indexed loops over consecutive slots. Each cell's result is
-  // its own, so neither the batching nor the schedule changes it.
-  const std::span<const lbm::CapturedCells::Run> runs = captured.runs();
-  const long run_count = static_cast<long>(runs.size());
-  const auto apply_all = [&](auto* const collided) {
-    // One thread for small particle sets: a parallel region costs more there.
-#pragma omp parallel if (groups > 8192)
-    {
-      // Each thread takes a block of runs and batches within it.
-      const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
-      const long first = run_count * thread / threads, last = run_count * (thread + 1) / threads;
-      long pending = first < last ? static_cast<long>(runs[first].first_slot) : 0;
-      for (long r = first; r < last; ++r) {
-        const long begin = static_cast<long>(runs[r].first_slot);
-        const long end = begin + (runs[r].x_end - runs[r].x_begin);
-        if (end - begin < kContiguousRunMin) continue;
-        apply_solid_term_indexed(in, streamed, collided, collided_at, pending, begin, gained_x, gained_y);
-        if (!apply_solid_term_contiguous(in, streamed, collided, collided_at, begin, end, gained_x, gained_y))
-          apply_solid_term_indexed(in, streamed, collided, collided_at, begin, end, gained_x, gained_y);
-        pending = end;
-      }
-      const long block_end =
-          first < last ? static_cast<long>(runs[last - 1].first_slot) + (runs[last - 1].x_end - runs[last - 1].x_begin)
-                       : pending;
-      apply_solid_term_indexed(in, streamed, collided, collided_at, pending, block_end, gained_x, gained_y);
-    }
-  };
-  if (fluid.precision() == lbm::PopulationPrecision::kFloat32) {
-    apply_all(fluid.collided_populations_float32());
-  } else {
-    apply_all(fluid.collided_populations());
-  }
+  const double* const gained_x = covered.gained_x();
+  const double* const gained_y = covered.gained_y();
   // The bodies take the opposite of what the fluid gained (Newton's third
   // law), shared by their fraction of the cell; summed per body in cover
   // order, so the loads do not depend on the thread count (bit-reproducible
   // runs and checkpoint restarts with any number of threads).
   loads.assign(bodies.size(), BodyLoad{});
-  for (long k = 0; k < groups; ++k) {
+  const std::size_t n = cells_.size();
+  for (std::size_t k = 0; k < n; ++k) {
     const bool one_cover = cell_starts_[k + 1] - cell_starts_[k] == 1;
-    double covered = 0;
+    double covered_fraction = 0;
     if (!one_cover)
-      for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) covered += covers_[c].fraction;
+      for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) covered_fraction += covers_[c].fraction;
     for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) {
       const Cover& cover = covers_[c];
       if (cover.body == kStaticSolid) continue;  // the wall takes its load
-      const double share = one_cover ? 1.0 : cover.fraction / covered;
-      const double fx = -exchange_x_[k] * share, fy = -exchange_y_[k] * share;
+      const double share = one_cover ? 1.0 : cover.fraction / covered_fraction;
+      const double fx = -gained_x[k] * share, fy = -gained_y[k] * share;
       BodyLoad& load = loads[cover.body];
       load.fx += fx;
       load.fy += fy;

@@ -11,10 +11,8 @@
 
 namespace pf::imb {
 
-enum class Weighting {
-  kNobleTorczynski,  // B = eps (tau - 1/2) / ((1 - eps) + (tau - 1/2)), the study's
-  kSolidFraction,    // B = eps, used by several later codes
-};
+// The weight B of the solid term: Noble & Torczynski's, or B = eps (lbm::SolidWeighting).
+using Weighting = lbm::SolidWeighting;
 
 enum class SolidVelocity {
   kCentre,        // u_s = particle centre velocity (the study's choice)
@@ -52,7 +50,9 @@ struct BodyLoad {
 };
 
 // Weight of the solid collision term for a cell with solid fraction eps.
-double imb_weight(Weighting weighting, double solid_fraction, double tau);
+inline double imb_weight(Weighting weighting, double solid_fraction, double tau) {
+  return lbm::solid_weight(weighting, solid_fraction, tau);
+}
 
 class ImbCoupling {
  public:
@@ -71,18 +71,19 @@ class ImbCoupling {
   // cover map is rebuilt only where a body's set of cells (or the static
   // solid) changed.
   void map(std::span<const SolidBody> bodies);
-  // The same, and tells the fluid which cells to capture for collide().
+  // The same, and hands the fluid the covered cells with each one's solid
+  // fraction and solid velocity (the fraction-weighted mean of the bodies'
+  // surface velocities there), for its next stream_collide(). Call it
+  // whenever a body moved or changed its velocity.
   void map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid);
 
-  // After FluidSolver::stream_collide() (whose collided populations are the
-  // plain-fluid collision of every cell): blends in the Noble-Torczynski
-  // solid term for each covered cell and returns each body's load.
-  // f' = (1 - B) f_fluid-post + B (f + Omega_s), Omega_s_i = f_-i - f_i +
-  // f_eq_i(rho, u_s) - f_eq_-i(rho, u), so that with B = 0 the cell is plain
-  // fluid for any operator (BGK or regularized, LES, forcing). f, rho, u and
-  // the cell's tau* are those the fluid kernel captured (map(bodies, fluid)
-  // must have been called since the bodies last changed).
-  void collide(lbm::FluidSolver& fluid, std::span<const SolidBody> bodies,
+  // After FluidSolver::stream_collide(), which collided the covered cells
+  // with the Noble-Torczynski solid term (lbm::CoveredCells,
+  // docs/method.md section 5): each body's load, the opposite of the
+  // momentum the solid term gave the fluid in its cells, shared by fraction.
+  // The bodies must be those of the last map(bodies, fluid), with the same
+  // velocities.
+  void collide(const lbm::FluidSolver& fluid, std::span<const SolidBody> bodies,
                std::vector<BodyLoad>& loads) const;
 
   // Sets u = (1 - eps) u + eps u_s in every covered cell (u_s the bodies'
@@ -139,12 +140,14 @@ class ImbCoupling {
   std::vector<std::size_t> bucket_offsets_;
   std::vector<std::vector<Cover>> traced_;  // scratch of map(): each body's fresh covers
   std::vector<char> cells_changed_;        // scratch of map(): per body
-  const lbm::FluidSolver* captured_by_ = nullptr;  // the fluid told about cells_
-  std::size_t captured_generation_ = 0;
+  const lbm::FluidSolver* covered_by_ = nullptr;  // the fluid told about cells_
+  std::size_t covered_generation_ = 0;
   std::size_t generation_ = 0;             // bumps whenever cells_ changes
-  // Scratch of collide(), one value per covered cell.
-  mutable std::vector<double> solid_velocity_x_, solid_velocity_y_, weight_;
-  mutable std::vector<double> exchange_x_, exchange_y_;
+  // The bodies' velocities as the last map(bodies, fluid) handed them over.
+  struct Motion {
+    double vx, vy, omega;
+  };
+  std::vector<Motion> mapped_motion_;
 };
 
 }  // namespace pf::imb

@@ -2,8 +2,9 @@
 // descriptor L of lattice_collision.hpp (docs/method.md section 5):
 //   f_i' = (1 - B) f_fluid,i + B (f_i + Omega_s_i),
 //   Omega_s_i = f_-i - f_i + f_eq_i(rho, u_s) - f_eq_-i(rho, u).
-// The 2D coupling keeps its own unit-stride loop over D2Q9's captured cells
-// (imb_coupling.cpp); the 3D coupling uses this one.
+// The 2D fluid kernel blends the same term into its covered cells itself
+// (lbm::CoveredCells, fluid_solver.cpp); the 3D coupling uses this one, and
+// the 2D kernel's tests check against it.
 #pragma once
 
 #include "engine/lbm/lattice_collision.hpp"

@@ -205,6 +205,33 @@ inline void relax_populations(double (&f)[kQ], const CellRelaxation& r, double a
   }
 }
 
+// The Noble & Torczynski (1998) solid term of a partially saturated cell
+// (docs/method.md section 5): blends it into the fluid collision f of the
+// streamed populations `streamed`, whose moments r holds (u with the Guo
+// half-force shift):
+//   f_i = (1 - B) f_i + B (streamed_i + Omega_s_i),
+//   Omega_s_i = streamed_-i - streamed_i + f_eq_i(rho, u_s) - f_eq_-i(rho, u),
+// and returns the momentum the term gave the fluid, B sum_i Omega_s_i c_i.
+// With B = 0 f is unchanged bit for bit. Unrolled, so that a loop over cells
+// that calls it vectorizes.
+struct SolidExchange {
+  double x, y;
+};
+inline SolidExchange blend_solid_term(double (&f)[kQ], const double (&streamed)[kQ], const CellRelaxation& r,
+                                      double weight, double solid_velocity_x, double solid_velocity_y) {
+  double gained_x = 0, gained_y = 0;
+#pragma GCC unroll 9
+  for (int i = 0; i < kQ; ++i) {
+    const int o = kOpposite[i];
+    const double omega_s = streamed[o] - streamed[i] + equilibrium(i, r.rho, solid_velocity_x, solid_velocity_y) -
+                           equilibrium(o, r.rho, r.ux, r.uy);
+    f[i] = (1.0 - weight) * f[i] + weight * (streamed[i] + omega_s);
+    gained_x += weight * omega_s * kCx[i];
+    gained_y += weight * omega_s * kCy[i];
+  }
+  return {gained_x, gained_y};
+}
+
 // Collides one cell in place: post-collision populations replace f. accel is
 // the body-force acceleration, les_coefficient = 18 C_s^2. The operators of
 // relax_populations, with the relaxation of cell_relaxation.

@@ -99,7 +99,7 @@ RowSources<Real> cell_pointers(const LatticePass<Real>& pass, BoundaryY boundary
 template <class Real>
 struct KernelInputs {
   BoundaryY boundary;
-  const Real* collided_base;  // what CapturedCells::collided_at() counts from
+  SolidWeighting weighting;  // of the covered cells' solid term
   const RowRelaxation* rows;
   double les_coefficient;  // 18 C_s^2
   double accel_x, accel_y;
@@ -112,67 +112,60 @@ struct RowSums {
   double mass = 0, mx = 0, my = 0, max_u2 = 0;
 };
 
-// The state a captured cell hands out: streamed[i][x], rho[x], ... for the
-// columns x of one capture span of a row (see stream_collide_row).
-inline constexpr int kRowCaptureFields = kQ + 4;
-struct RowCapture {
-  double* streamed[kQ];  // streamed[i][x]
-  double* rho;
-  double* ux;
-  double* uy;
-  double* tau;
+// What a covered cell's solid term reads and writes (CoveredCells' inputs
+// and outputs): element x of each array for column x of one span of a row
+// (see stream_collide_row).
+struct RowSolid {
+  const double* solid_fraction;
+  const double* solid_velocity_x;
+  const double* solid_velocity_y;
+  double* gained_x;
+  double* gained_y;
 };
 
-// The calling thread's capture for rows of nx columns: scratch that lives
-// with the thread, so that no solver state depends on the thread count.
-inline RowCapture row_capture(int nx) {
-  thread_local std::vector<double> storage;
-  storage.resize(static_cast<std::size_t>(kRowCaptureFields) * nx);
-  double* const scratch = storage.data();
-  RowCapture rc{};
-  for (int i = 0; i < kQ; ++i) rc.streamed[i] = scratch + static_cast<std::ptrdiff_t>(i) * nx;
-  rc.rho = scratch + static_cast<std::ptrdiff_t>(kQ) * nx;
-  rc.ux = rc.rho + nx;
-  rc.uy = rc.ux + nx;
-  rc.tau = rc.uy + nx;
-  return rc;
-}
-
-// A capture that writes run r's cells straight into their slots: column x of
-// the run is slot r.first_slot + (x - r.x_begin).
-inline RowCapture slot_capture(CapturedCells& captured, const CapturedCells::Run& r) {
+// Run r's slots, shifted so that column x of the run is element x.
+inline RowSolid slot_solid(CoveredCells& covered, const CoveredCells::Run& r) {
   const std::ptrdiff_t shift = static_cast<std::ptrdiff_t>(r.first_slot) - r.x_begin;
-  RowCapture rc{};
-  for (int i = 0; i < kQ; ++i) rc.streamed[i] = captured.streamed(i) + shift;
-  rc.rho = captured.rho() + shift;
-  rc.ux = captured.ux() + shift;
-  rc.uy = captured.uy() + shift;
-  rc.tau = captured.tau() + shift;
-  return rc;
+  return {covered.solid_fraction() + shift, covered.solid_velocity_x() + shift,
+          covered.solid_velocity_y() + shift, covered.gained_x() + shift, covered.gained_y() + shift};
 }
 
-// Where columns [x_begin, x_end) of a run, collided through rs, left their
-// populations (CapturedCells::collided_at), from slot first_slot on.
-template <class Real>
-void record_collided_at(CapturedCells& captured, std::size_t first_slot, const RowSources<Real>& rs,
-                        int x_begin, int x_end, const Real* collided_base) {
-  for (int i = 0; i < kQ; ++i) {
-    std::int64_t* const at = captured.collided_at(i) + first_slot - x_begin;
-    const std::int64_t start = rs.dst[i] - collided_base;
-    for (int x = x_begin; x < x_end; ++x) at[x] = start + x;
+// The calling thread's row of solid inputs and outputs for a span that
+// merges several runs across gaps: columns [x_begin, x_end) start as plain
+// fluid (solid fraction 0), then take the runs' slots. Scratch that lives
+// with the thread, so that no solver state depends on the thread count.
+inline RowSolid merged_span_solid(int nx, const CoveredCells& covered, std::span<const CoveredCells::Run> runs,
+                                  int x_begin, int x_end) {
+  thread_local std::vector<double> storage;
+  storage.resize(5 * static_cast<std::size_t>(nx));
+  double* const fraction = storage.data();
+  double* const velocity_x = fraction + nx;
+  double* const velocity_y = velocity_x + nx;
+  std::fill(fraction + x_begin, fraction + x_end, 0.0);
+  std::fill(velocity_x + x_begin, velocity_x + x_end, 0.0);
+  std::fill(velocity_y + x_begin, velocity_y + x_end, 0.0);
+  for (const CoveredCells::Run& r : runs) {
+    const int begin = std::max(r.x_begin, x_begin), end = std::min(r.x_end, x_end);
+    const std::size_t slot = r.first_slot + (begin - r.x_begin);
+    for (int x = begin; x < end; ++x) {
+      fraction[x] = covered.solid_fraction()[slot + (x - begin)];
+      velocity_x[x] = covered.solid_velocity_x()[slot + (x - begin)];
+      velocity_y[x] = covered.solid_velocity_y()[slot + (x - begin)];
+    }
   }
+  return {fraction, velocity_x, velocity_y, velocity_y + nx, velocity_y + 2 * nx};
 }
 
-// Columns [x_begin, x_end) of a scratch capture into slots from first_slot on.
-inline void copy_captured(CapturedCells& captured, std::size_t first_slot, const RowCapture& rc,
-                          int x_begin, int x_end) {
-  const RowCapture to = slot_capture(captured, {x_begin, x_end, first_slot});
-  for (int x = x_begin; x < x_end; ++x) {
-    for (int i = 0; i < kQ; ++i) to.streamed[i][x] = rc.streamed[i][x];
-    to.rho[x] = rc.rho[x];
-    to.ux[x] = rc.ux[x];
-    to.uy[x] = rc.uy[x];
-    to.tau[x] = rc.tau[x];
+// The momentum of a merged span's run columns into the runs' slots.
+inline void copy_gained(CoveredCells& covered, std::span<const CoveredCells::Run> runs, const RowSolid& solid,
+                        int x_begin, int x_end) {
+  for (const CoveredCells::Run& r : runs) {
+    const int begin = std::max(r.x_begin, x_begin), end = std::min(r.x_end, x_end);
+    const std::size_t slot = r.first_slot + (begin - r.x_begin);
+    for (int x = begin; x < end; ++x) {
+      covered.gained_x()[slot + (x - begin)] = solid.gained_x[x];
+      covered.gained_y()[slot + (x - begin)] = solid.gained_y[x];
+    }
   }
 }
 
@@ -223,37 +216,39 @@ void les_relaxation_pass(const RowSources<Real> rs, int x_begin, int x_end, cons
 // with the moments, stress and tau* that les_relaxation_pass left in run for
 // it (the regularized operator then reads no population: relax_populations
 // needs only those), otherwise the cell's relaxation is computed here, with
-// the row's tau0. With kCapture each column's state goes to the row's capture
-// at x; with kWallForce each cell adds its column's wall acceleration wall_ax[x].
-template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
+// the row's tau0. With kCovered each column x is a partially saturated cell
+// of solid fraction solid.solid_fraction[x] (0: plain fluid, bit for bit):
+// f' = (1 - B) f_fluid + B (f + Omega_s), Omega_s_i = f_-i - f_i +
+// f_eq_i(rho, u_s) - f_eq_-i(rho, u), with f the streamed populations, rho
+// and u their moments (the Guo half-force shift included) and B from the
+// cell's tau (docs/method.md section 5); the momentum the solid term gave the
+// fluid goes to solid.gained_*[x]. With kWallForce each cell adds its
+// column's wall acceleration wall_ax[x].
+template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCovered>
 void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_tau, double row_omega,
                   const RunRelaxation* run, const KernelInputs<Real>& k, const double* wall_ax,
-                  const RowCapture& capture, RowSums& sums) {
+                  const RowSolid& solid, RowSums& sums) {
   constexpr bool kForced = kForce || kWallForce;
-  constexpr bool kReadsPopulations = !kLes || kCapture || kOp == CollisionOperator::kBgk;
-  if constexpr (kCapture) {
-    // The streamed populations are copied out first, one direction at a time, so that the
-    // collision loop stores only four values beside the populations. A cell's slots are
-    // written only by its own collision, so the copy reads what the loop below reads.
-    for (int i = 0; i < kQ; ++i) {
-      const Real* const from = rs.src[i];
-      double* const to = capture.streamed[i];
-#pragma omp simd
-      for (int x = x_begin; x < x_end; ++x) to[x] = load_population(from[x], i);
-    }
-  }
-  // Locals, not capture's members: read through the reference in the loop, GCC reloaded
-  // and broadcast each pointer and stored with scatters.
-  double* const capture_rho = capture.rho;
-  double* const capture_ux = capture.ux;
-  double* const capture_uy = capture.uy;
-  double* const capture_tau = capture.tau;
+  constexpr bool kReadsPopulations = !kLes || kCovered || kOp == CollisionOperator::kBgk;
+  // Locals, not solid's members: read through the reference in the loop, GCC reloads and
+  // broadcasts each pointer and stores with scatters.
+  const double* const solid_fraction = solid.solid_fraction;
+  const double* const solid_velocity_x = solid.solid_velocity_x;
+  const double* const solid_velocity_y = solid.solid_velocity_y;
+  double* const gained_x = solid.gained_x;
+  double* const gained_y = solid.gained_y;
+  const SolidWeighting weighting = k.weighting;
   double mass = 0, mx = 0, my = 0, max_u2 = 0;
 #pragma omp simd reduction(+ : mass, mx, my) reduction(max : max_u2)
   for (int x = x_begin; x < x_end; ++x) {
     double f[kQ] = {};
     if constexpr (kReadsPopulations)
       for (int i = 0; i < kQ; ++i) f[i] = load_population(rs.src[i][x], i);
+    double streamed[kQ];
+    if constexpr (kCovered) {
+#pragma GCC unroll 9
+      for (int i = 0; i < kQ; ++i) streamed[i] = f[i];
+    }
     const double cell_ax = kWallForce ? k.accel_x + wall_ax[x] : k.accel_x;
     const CellRelaxation r = [&] {
       if constexpr (kLes) {
@@ -266,13 +261,15 @@ void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_
       }
     }();
     relax_populations<kOp, kForced>(f, r, cell_ax, k.accel_y);
-    for (int i = 0; i < kQ; ++i) rs.dst[i][x] = store_population<Real>(f[i], i);
-    if constexpr (kCapture) {
-      capture_rho[x] = r.rho;
-      capture_ux[x] = r.ux;
-      capture_uy[x] = r.uy;
-      capture_tau[x] = r.tau;
+    if constexpr (kCovered) {
+      const double eps = solid_fraction[x];
+      // A fully covered cell has B = 1 under either weighting.
+      const double weight = eps < 1.0 ? solid_weight(weighting, eps, r.tau) : 1.0;
+      const SolidExchange gained = blend_solid_term(f, streamed, r, weight, solid_velocity_x[x], solid_velocity_y[x]);
+      gained_x[x] = gained.x;
+      gained_y[x] = gained.y;
     }
+    for (int i = 0; i < kQ; ++i) rs.dst[i][x] = store_population<Real>(f[i], i);
     mass += r.rho;
     mx += r.rho * r.ux;
     my += r.rho * r.uy;
@@ -284,63 +281,54 @@ void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_
   sums.max_u2 = std::max(sums.max_u2, max_u2);
 }
 
-template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
-void collide_interior(const RowSources<Real> rs, int x_begin, int x_end, const RowRelaxation& row,
-                      const KernelInputs<Real>& k, const double* wall_ax, const RowCapture& capture,
-                      RowSums& sums) {
+template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCovered>
+void collide_columns(const RowSources<Real>& rs, int x_begin, int x_end, const KernelInputs<Real>& k, int y,
+                     const double* wall_ax, const RowSolid& solid, RowSums& sums) {
+  if (x_end <= x_begin) return;
+  const RowRelaxation& row = k.rows[y];
   if constexpr (!kLes) {
-    collide_span<Real, kOp, false, kForce, kWallForce, kCapture>(rs, x_begin, x_end, row.tau0, row.omega0,
-                                                                 nullptr, k, wall_ax, capture, sums);
+    collide_span<Real, kOp, false, kForce, kWallForce, kCovered>(rs, x_begin, x_end, row.tau0, row.omega0,
+                                                                 nullptr, k, wall_ax, solid, sums);
   } else {
     RunRelaxation run;
     for (int begin = x_begin; begin < x_end; begin += kLesChunk) {
       const int end = std::min(x_end, begin + kLesChunk);
       les_relaxation_pass<Real, kOp, kForce, kWallForce>(rs, begin, end, row, k, wall_ax, run);
-      collide_span<Real, kOp, true, kForce, kWallForce, kCapture>(rs, begin, end, row.tau0, row.omega0, &run, k,
-                                                                  wall_ax, capture, sums);
+      collide_span<Real, kOp, true, kForce, kWallForce, kCovered>(rs, begin, end, row.tau0, row.omega0, &run, k,
+                                                                  wall_ax, solid, sums);
     }
   }
 }
 
-// Runs of captured cells closer than this many columns share one capture
+// Runs of covered cells closer than this many columns share one covered
 // span: each span boundary costs the vectorised loop a prologue and an
 // epilogue, and a dense bed has about 40 short runs per row.
-inline constexpr int kCaptureSpanGap = 16;
-
-template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCapture>
-void collide_columns(const RowSources<Real>& rs, int x_begin, int x_end, const KernelInputs<Real>& k,
-                     int y, const double* wall_ax, const RowCapture& capture, RowSums& sums) {
-  if (x_end <= x_begin) return;
-  collide_interior<Real, kOp, kLes, kForce, kWallForce, kCapture>(rs, x_begin, x_end, k.rows[y], k, wall_ax,
-                                                                 capture, sums);
-}
+inline constexpr int kCoveredSpanGap = 16;
 
 // One row: the two seam columns (which wrap periodically), then the
-// unit-stride interior. Without captured cells the interior is one span. With
-// them, only the capture spans (runs of captured cells, merged across gaps
-// under kCaptureSpanGap) store the captured state, the free columns between
-// them are collided as plain spans: a capture writes 13 values a cell beside
-// the 9 populations, which made a whole captured row cost twice a free one.
-// A span of one run captures straight into its slots; a merged span into the
-// thread's scratch, whose run columns are copied out after it.
+// unit-stride interior. Without covered cells the interior is one span. With
+// them, only the covered spans (runs of covered cells, merged across gaps
+// under kCoveredSpanGap) take the solid term, the free columns between them
+// are collided as plain spans. A span of one run reads and writes its slots
+// directly; a merged span goes through the thread's scratch row, whose gap
+// columns are plain fluid.
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce>
 FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
-                                   CapturedCells& captured, int y, const double* wall_ax) {
-  const std::span<const CapturedCells::Run> runs = captured.row_runs(y);
+                                   CoveredCells& covered, int y, const double* wall_ax) {
+  const std::span<const CoveredCells::Run> runs = covered.row_runs(y);
   const int nx = pass.in->nx();
   RowSums sums;
   for (int x : {0, nx - 1}) {
     const RowSources<Real> cp = cell_pointers(pass, k.boundary, x, y);
-    const CapturedCells::Run* seam = nullptr;
-    for (const CapturedCells::Run& r : runs)
+    const CoveredCells::Run* seam = nullptr;
+    for (const CoveredCells::Run& r : runs)
       if (r.x_begin <= x && x < r.x_end) seam = &r;
     if (seam == nullptr) {
-      collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(cp, x, x + 1, k, y, wall_ax, RowCapture{}, sums);
+      collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(cp, x, x + 1, k, y, wall_ax, RowSolid{}, sums);
     } else {
       const std::size_t slot = seam->first_slot + (x - seam->x_begin);
-      collide_columns<Real, kOp, kLes, kForce, kWallForce, true>(
-          cp, x, x + 1, k, y, wall_ax, slot_capture(captured, {x, x + 1, slot}), sums);
-      record_collided_at(captured, slot, cp, x, x + 1, k.collided_base);
+      collide_columns<Real, kOp, kLes, kForce, kWallForce, true>(cp, x, x + 1, k, y, wall_ax,
+                                                                slot_solid(covered, {x, x + 1, slot}), sums);
     }
   }
   const RowSources<Real> rs = row_sources(pass, k.boundary, y);
@@ -348,27 +336,26 @@ FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelIn
   int x = 1;
   for (std::size_t first = 0; first < runs.size();) {
     std::size_t last = first;
-    while (last + 1 < runs.size() && runs[last + 1].x_begin - runs[last].x_end < kCaptureSpanGap) ++last;
+    while (last + 1 < runs.size() && runs[last + 1].x_begin - runs[last].x_end < kCoveredSpanGap) ++last;
     const int span_begin = std::max(runs[first].x_begin, 1);
     const int span_end = std::min(runs[last].x_end, interior_end);
     if (span_end > span_begin) {
-      collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, span_begin, k, y, wall_ax, RowCapture{}, sums);
-      const bool one_run = first == last;
-      const RowCapture capture = one_run ? slot_capture(captured, runs[first]) : row_capture(nx);
-      collide_columns<Real, kOp, kLes, kForce, kWallForce, true>(rs, span_begin, span_end, k, y, wall_ax,
-                                                                capture, sums);
-      for (std::size_t r = first; r <= last; ++r) {
-        const int run_begin = std::max(runs[r].x_begin, 1), run_end = std::min(runs[r].x_end, interior_end);
-        if (run_end <= run_begin) continue;
-        const std::size_t slot = runs[r].first_slot + (run_begin - runs[r].x_begin);
-        if (!one_run) copy_captured(captured, slot, capture, run_begin, run_end);
-        record_collided_at(captured, slot, rs, run_begin, run_end, k.collided_base);
+      collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, span_begin, k, y, wall_ax, RowSolid{}, sums);
+      const std::span<const CoveredCells::Run> span_runs = runs.subspan(first, last - first + 1);
+      if (first == last) {
+        collide_columns<Real, kOp, kLes, kForce, kWallForce, true>(rs, span_begin, span_end, k, y, wall_ax,
+                                                                  slot_solid(covered, runs[first]), sums);
+      } else {
+        const RowSolid solid = merged_span_solid(nx, covered, span_runs, span_begin, span_end);
+        collide_columns<Real, kOp, kLes, kForce, kWallForce, true>(rs, span_begin, span_end, k, y, wall_ax, solid,
+                                                                  sums);
+        copy_gained(covered, span_runs, solid, span_begin, span_end);
       }
       x = span_end;
     }
     first = last + 1;
   }
-  collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, interior_end, k, y, wall_ax, RowCapture{}, sums);
+  collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, interior_end, k, y, wall_ax, RowSolid{}, sums);
   return {sums.mass, sums.mx, sums.my, sums.max_u2};
 }
 
@@ -376,7 +363,7 @@ FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelIn
 // on the thread count, so a run is bit-reproducible with any number of threads.
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce>
 FluidStepTotals stream_collide_kernel(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
-                                      CapturedCells& captured,
+                                      CoveredCells& covered,
                                       std::vector<FluidStepTotals>& rows) {
   const int ny = pass.in->ny();
   rows.resize(ny);
@@ -385,8 +372,8 @@ FluidStepTotals stream_collide_kernel(const LatticePass<Real>& pass, const Kerne
     const std::span<const double> wall =
         y == 0 ? k.wall_ax_bottom : (y == ny - 1 ? k.wall_ax_top : std::span<const double>{});
     rows[y] = wall.empty()
-                  ? stream_collide_row<Real, kOp, kLes, kForce, false>(pass, k, captured, y, nullptr)
-                  : stream_collide_row<Real, kOp, kLes, kForce, true>(pass, k, captured, y, wall.data());
+                  ? stream_collide_row<Real, kOp, kLes, kForce, false>(pass, k, covered, y, nullptr)
+                  : stream_collide_row<Real, kOp, kLes, kForce, true>(pass, k, covered, y, wall.data());
   }
   FluidStepTotals total;
   for (const FluidStepTotals& r : rows) {
@@ -400,26 +387,26 @@ FluidStepTotals stream_collide_kernel(const LatticePass<Real>& pass, const Kerne
 
 template <class Real, CollisionOperator kOp, bool kLes>
 FluidStepTotals dispatch_force(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
-                               CapturedCells& captured, std::vector<FluidStepTotals>& rows) {
+                               CoveredCells& covered, std::vector<FluidStepTotals>& rows) {
   if (k.accel_x != 0.0 || k.accel_y != 0.0)
-    return stream_collide_kernel<Real, kOp, kLes, true>(pass, k, captured, rows);
-  return stream_collide_kernel<Real, kOp, kLes, false>(pass, k, captured, rows);
+    return stream_collide_kernel<Real, kOp, kLes, true>(pass, k, covered, rows);
+  return stream_collide_kernel<Real, kOp, kLes, false>(pass, k, covered, rows);
 }
 
 template <class Real, CollisionOperator kOp>
 FluidStepTotals dispatch_les(const LatticePass<Real>& pass, const KernelInputs<Real>& k, bool les,
-                             CapturedCells& captured, std::vector<FluidStepTotals>& rows) {
-  if (les) return dispatch_force<Real, kOp, true>(pass, k, captured, rows);
-  return dispatch_force<Real, kOp, false>(pass, k, captured, rows);
+                             CoveredCells& covered, std::vector<FluidStepTotals>& rows) {
+  if (les) return dispatch_force<Real, kOp, true>(pass, k, covered, rows);
+  return dispatch_force<Real, kOp, false>(pass, k, covered, rows);
 }
 
 template <class Real>
 FluidStepTotals dispatch_operator(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
-                                  CollisionOperator op, bool les, CapturedCells& captured,
+                                  CollisionOperator op, bool les, CoveredCells& covered,
                                   std::vector<FluidStepTotals>& rows) {
   if (op == CollisionOperator::kRegularized)
-    return dispatch_les<Real, CollisionOperator::kRegularized>(pass, k, les, captured, rows);
-  return dispatch_les<Real, CollisionOperator::kBgk>(pass, k, les, captured, rows);
+    return dispatch_les<Real, CollisionOperator::kRegularized>(pass, k, les, covered, rows);
+  return dispatch_les<Real, CollisionOperator::kBgk>(pass, k, les, covered, rows);
 }
 
 // The current post-collision state in the pull layout, as put(slot, stored)
@@ -464,7 +451,7 @@ FluidSolver::FluidSolver(int nx, int ny, const CollisionParameters& collision,
     lattice32_ = LbmField32(nx, ny);
     if (two_lattices) next32_ = LbmField32(nx, ny);
   }
-  set_captured_cells({});
+  set_covered_cells({});
 }
 
 int FluidSolver::nx() const { return float32() ? lattice32_.nx() : lattice_.nx(); }
@@ -507,12 +494,10 @@ FluidStepTotals FluidSolver::stream_collide_on(BasicLbmField<Real>& lattice, Bas
   LatticePass<Real> pass{PassKind::kPull, &lattice, &next};
   if (streaming_ == StreamingScheme::kAa)
     pass = {streamed_in_place_ ? PassKind::kAaLocal : PassKind::kAaNeighbour, &lattice, &lattice};
-  Real* const collided_base = pass.out->raw().data();
-  collided_base_ = collided_base;
   const double cs = collision_.smagorinsky_constant;
-  const KernelInputs<Real> k{boundary_,   collided_base,   rows_.data(), 18.0 * cs * cs, accel_x_,
-                             accel_y_,    wall_ax_bottom_, wall_ax_top_};
-  return dispatch_operator(pass, k, collision_.op, cs != 0.0, captured_, row_totals_);
+  const KernelInputs<Real> k{boundary_, covered_.weighting(), rows_.data(), 18.0 * cs * cs, accel_x_,
+                             accel_y_,  wall_ax_bottom_,      wall_ax_top_};
+  return dispatch_operator(pass, k, collision_.op, cs != 0.0, covered_, row_totals_);
 }
 
 FluidStepTotals FluidSolver::stream_collide() {
@@ -527,14 +512,6 @@ void FluidSolver::finish_step() {
   } else {
     streamed_in_place_ = !streamed_in_place_;
   }
-  collided_base_ = nullptr;
-}
-
-double* FluidSolver::collided_populations() {
-  return float32() ? nullptr : static_cast<double*>(collided_base_);
-}
-float* FluidSolver::collided_populations_float32() {
-  return float32() ? static_cast<float*>(collided_base_) : nullptr;
 }
 
 void FluidSolver::streamed_populations(int x, int y, double (&f)[kQ]) const {

@@ -5,8 +5,8 @@
 #include <span>
 #include <vector>
 
-#include "engine/lbm/captured_cells.hpp"
 #include "engine/lbm/collision.hpp"
+#include "engine/lbm/covered_cells.hpp"
 #include "engine/lbm/lbm_field.hpp"
 #include "engine/lbm/streaming.hpp"
 
@@ -43,10 +43,13 @@ class FluidSolver {
   BoundaryY boundary() const { return boundary_; }
   StreamingScheme streaming() const { return streaming_; }
 
-  // Cells (y * nx + x, increasing) whose streamed state every following
-  // stream_collide() records in captured(), until the next call.
-  void set_captured_cells(std::span<const std::uint32_t> cells) { captured_.assign(nx(), ny(), cells); }
-  const CapturedCells& captured() const { return captured_; }
+  // Cells (y * nx + x, increasing) that every following stream_collide()
+  // collides as partially saturated cells, until the next call: covered()
+  // holds their solid fractions and velocities (all 0 after this call, which
+  // a coupling then sets) and the momentum their solid term gave the fluid.
+  void set_covered_cells(std::span<const std::uint32_t> cells) { covered_.assign(nx(), ny(), cells); }
+  CoveredCells& covered() { return covered_; }
+  const CoveredCells& covered() const { return covered_; }
 
   // Body-force acceleration (lattice units), applied with Guo forcing.
   void set_body_acceleration(double gx, double gy);
@@ -64,20 +67,13 @@ class FluidSolver {
   void initialize_equilibrium(std::span<const double> rho, std::span<const double> ux,
                               std::span<const double> uy);
 
-  // Streams the current post-collision state and collides every cell. The
-  // coupling may then overwrite the collided populations of captured cells
-  // (collided_populations()) before finish_step() makes the result current.
+  // Streams the current post-collision state and collides every cell, the
+  // covered cells with their solid term; finish_step() makes the result
+  // current. A coupling reads the covered cells' momentum between the two.
   FluidStepTotals stream_collide();
   void finish_step();
   // stream_collide() then finish_step(): a fluid-only step.
   FluidStepTotals step();
-
-  // Where the last stream_collide() left the post-collision populations:
-  // population i of captured cell k is element captured().collided_at(i)[k]
-  // of the float64 lattice, or under float32 storage of the float32 lattice
-  // (which holds f_i - w_i, see load_population). The other one is null.
-  double* collided_populations();
-  float* collided_populations_float32();
 
   // Per-row base relaxation time (molecular plus a wall model's eddy
   // viscosity): row y relaxes towards tau0[y], with the LES on top. Every row
@@ -86,7 +82,7 @@ class FluidSolver {
   std::span<const double> row_relaxation() const { return row_tau0_; }
 
   // Per-row sums of the last stream_collide() (mass and momentum of the
-  // streamed moments, before any coupling overwrote covered cells).
+  // streamed moments, before the covered cells' solid term).
   std::span<const FluidStepTotals> row_totals() const { return row_totals_; }
 
   // The populations arriving at (x, y) that the next collision starts from.
@@ -155,10 +151,9 @@ class FluidSolver {
   LbmField next_;  // pull only: the second lattice
   LbmField32 lattice32_, next32_;
   bool streamed_in_place_ = false;  // AA: the lattice holds streamed populations
-  void* collided_base_ = nullptr;
   std::vector<double> row_tau0_;
   std::vector<RowRelaxation> rows_;  // row_tau0_ with 1/tau0, as the kernel reads it
-  CapturedCells captured_;
+  CoveredCells covered_;
   std::vector<double> wall_ax_bottom_, wall_ax_top_;
   std::vector<FluidStepTotals> row_totals_;
 };

@@ -13,6 +13,7 @@
 
 #include "engine/lbm/collision.hpp"
 #include "engine/lbm/fluid_solver.hpp"
+#include "tests/engine/lbm/perturbed_state.hpp"
 
 namespace pf::lbm {
 namespace {
@@ -118,8 +119,9 @@ double textbook_smagorinsky_tau(double tau0, double cs, const double (&neq)[kQ],
 
 // One step of the fluid kernel from random near-equilibrium states against the
 // per-direction operator with the textbook tau*, cell by cell: the kernel's
-// SIMD collision with the LES fused must give the same tau* and populations to round-off
-// (1e-15 relative for tau*, 1e-14 for |f_i - f_i,ref| / w_i, as above).
+// SIMD collision with the LES fused must give the same populations to round-off
+// (1e-14 for |f_i - f_i,ref| / w_i, as above), and the relaxation it computes
+// them with (cell_relaxation) the textbook tau* to 1e-15 relative.
 void expect_kernel_matches_textbook(CollisionOperator op, StreamingScheme streaming) {
   const int nx = 300, ny = 12;  // 298-cell interior rows: whole SIMD blocks and a remainder
   const double tau0 = 0.50003, cs = 0.14, ax = 3e-6, ay = -1e-6;
@@ -128,25 +130,19 @@ void expect_kernel_matches_textbook(CollisionOperator op, StreamingScheme stream
   p.tau0 = tau0;
   p.smagorinsky_constant = cs;
   FluidSolver solver(nx, ny, p, BoundaryY::kPeriodic, streaming);
-  FluidSolver captured(nx, ny, p, BoundaryY::kPeriodic, streaming);
+  FluidSolver covering(nx, ny, p, BoundaryY::kPeriodic, streaming);
   solver.set_body_acceleration(ax, ay);
-  captured.set_body_acceleration(ax, ay);
-  std::mt19937_64 rng(23);
-  std::uniform_real_distribution<double> u(-0.05, 0.05), noise(-2e-3, 2e-3);
+  covering.set_body_acceleration(ax, ay);
   const std::size_t cells = static_cast<std::size_t>(nx) * ny;
-  std::vector<double> state(kQ * cells);
-  for (std::size_t c = 0; c < cells; ++c) {
-    const double rho = 1.0 + u(rng), ux = u(rng), uy = u(rng);
-    for (int i = 0; i < kQ; ++i)
-      state[i * cells + c] = equilibrium(i, rho, ux, uy) + kWeight[i] * noise(rng);
-  }
+  const std::vector<double> state = perturbed_equilibrium_state(nx, ny, 23);
   solver.restore_post_collision_populations(state);
-  captured.restore_post_collision_populations(state);
+  covering.restore_post_collision_populations(state);
+  // Every cell covered, with solid fraction 0: the covered spans' code path.
   std::vector<std::uint32_t> all(cells);
   std::iota(all.begin(), all.end(), 0u);
-  captured.set_captured_cells(all);
+  covering.set_covered_cells(all);
   // The populations each cell collides, before the step moves them.
-  std::vector<double> expected(kQ * cells), expected_tau(cells);
+  std::vector<double> expected(kQ * cells), expected_tau(cells), tau(cells);
   for (int y = 0; y < ny; ++y) {
     for (int x = 0; x < nx; ++x) {
       const std::size_t c = static_cast<std::size_t>(y) * nx + x;
@@ -156,16 +152,19 @@ void expect_kernel_matches_textbook(CollisionOperator op, StreamingScheme stream
       double neq[kQ];
       for (int i = 0; i < kQ; ++i) neq[i] = f[i] - equilibrium(i, m.rho, m.ux, m.uy);
       expected_tau[c] = textbook_smagorinsky_tau(tau0, cs, neq, m.rho);
+      const RowRelaxation row{tau0, 1.0 / tau0};
+      const double les_coefficient = 18.0 * cs * cs;
+      tau[c] = op == CollisionOperator::kRegularized
+                   ? cell_relaxation<CollisionOperator::kRegularized, true, true>(f, row, les_coefficient, ax, ay).tau
+                   : cell_relaxation<CollisionOperator::kBgk, true, true>(f, row, les_coefficient, ax, ay).tau;
       reference_collide(f, op, true, tau0, cs, ax, ay);
       for (int i = 0; i < kQ; ++i) expected[i * cells + c] = f[i];
     }
   }
   solver.step();
-  captured.stream_collide();
+  covering.step();
   double worst_tau = 0;
-  for (std::size_t c = 0; c < cells; ++c)
-    worst_tau = std::max(worst_tau, std::abs(captured.captured().tau()[c] / expected_tau[c] - 1.0));
-  captured.finish_step();
+  for (std::size_t c = 0; c < cells; ++c) worst_tau = std::max(worst_tau, std::abs(tau[c] / expected_tau[c] - 1.0));
   const std::vector<double> result = solver.post_collision_populations();
   double worst = 0;
   for (int i = 0; i < kQ; ++i)
@@ -173,8 +172,8 @@ void expect_kernel_matches_textbook(CollisionOperator op, StreamingScheme stream
       worst = std::max(worst, std::abs(result[i * cells + c] - expected[i * cells + c]) / kWeight[i]);
   EXPECT_LT(worst_tau, 1e-15) << "largest relative difference of tau* from the textbook form";
   EXPECT_LT(worst, 1e-14) << "largest |f_i - f_i,ref| / w_i";
-  // Capturing a cell changes nothing in its arithmetic.
-  EXPECT_EQ(result, captured.post_collision_populations());
+  // Covering a cell with solid fraction 0 changes nothing in its arithmetic.
+  EXPECT_EQ(result, covering.post_collision_populations());
 }
 
 TEST(CollisionForm, KernelRegularizedLesIsTheTextbookOperatorAa) {

@@ -2,7 +2,7 @@
 // (two lattices): the same arithmetic on the same values in another memory
 // order, so every state agrees to round-off after odd and even step counts,
 // with bounce-back, slip and periodic walls, Guo forcing, the wall stress,
-// per-row relaxation, the LES and captured cells.
+// per-row relaxation, the LES and covered cells (the solid term).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -80,15 +80,21 @@ TEST_P(StreamingScheme_, AaEqualsPullAfterOddAndEvenStepCounts) {
   const int nx = 23, ny = 11;
   FluidSolver pull = make_solver(c, StreamingScheme::kPull, nx, ny);
   FluidSolver aa = make_solver(c, StreamingScheme::kAa, nx, ny);
-  // A block across the periodic seam and one against the bottom wall: the
-  // kernel records them in both schemes and both places.
-  std::vector<std::uint32_t> captured;
+  // A moving solid across the periodic seam and one against the bottom wall:
+  // the kernel blends them in both schemes and both places.
+  std::vector<std::uint32_t> covered;
   for (int y = 0; y < 3; ++y)
-    for (int x : {0, 1, 2, 20, 21, 22}) captured.push_back(static_cast<std::uint32_t>(y * nx + x));
-  for (int x = 8; x < 13; ++x) captured.push_back(static_cast<std::uint32_t>(5 * nx + x));
-  std::sort(captured.begin(), captured.end());
-  pull.set_captured_cells(captured);
-  aa.set_captured_cells(captured);
+    for (int x : {0, 1, 2, 20, 21, 22}) covered.push_back(static_cast<std::uint32_t>(y * nx + x));
+  for (int x = 8; x < 13; ++x) covered.push_back(static_cast<std::uint32_t>(5 * nx + x));
+  std::sort(covered.begin(), covered.end());
+  for (FluidSolver* s : {&pull, &aa}) {
+    s->set_covered_cells(covered);
+    for (std::size_t k = 0; k < covered.size(); ++k) {
+      s->covered().solid_fraction()[k] = k % 3 == 0 ? 1.0 : 0.1 * static_cast<double>(k % 10);
+      s->covered().solid_velocity_x()[k] = 0.01;
+      s->covered().solid_velocity_y()[k] = -0.005 * static_cast<double>(k % 2);
+    }
+  }
   for (int step = 1; step <= 40; ++step) {
     if (c.wall_stress) {
       apply_wall_stress(pull);
@@ -98,15 +104,12 @@ TEST_P(StreamingScheme_, AaEqualsPullAfterOddAndEvenStepCounts) {
     const FluidStepTotals ta = aa.stream_collide();
     EXPECT_NEAR(tp.mass, ta.mass, kRoundOff * nx * ny);
     EXPECT_NEAR(tp.momentum_x, ta.momentum_x, kRoundOff * nx * ny);
-    // The capture and the collided populations it points at.
-    for (std::size_t k = 0; k < captured.size(); ++k) {
-      for (int i = 0; i < kQ; ++i) {
-        EXPECT_NEAR(pull.captured().streamed(i)[k], aa.captured().streamed(i)[k], kRoundOff);
-        EXPECT_NEAR(pull.collided_populations()[pull.captured().collided_at(i)[k]],
-                    aa.collided_populations()[aa.captured().collided_at(i)[k]], kRoundOff)
-            << "step " << step << " cell " << captured[k] << " direction " << i;
-      }
-      EXPECT_NEAR(pull.captured().tau()[k], aa.captured().tau()[k], kRoundOff);
+    // The momentum the solid term gave the fluid in each covered cell.
+    for (std::size_t k = 0; k < covered.size(); ++k) {
+      EXPECT_NEAR(pull.covered().gained_x()[k], aa.covered().gained_x()[k], kRoundOff)
+          << "step " << step << " cell " << covered[k];
+      EXPECT_NEAR(pull.covered().gained_y()[k], aa.covered().gained_y()[k], kRoundOff)
+          << "step " << step << " cell " << covered[k];
     }
     pull.finish_step();
     aa.finish_step();

@@ -167,8 +167,8 @@ TEST(ImbSolidFraction, RemergedBedGivesAFreshMapsLoadsBitForBit) {
     lbm::FluidSolver a = fluid, b = fluid;
     incremental.map(bodies, a);
     fresh.map(bodies, b);
-    ASSERT_TRUE(std::equal(a.captured().cells().begin(), a.captured().cells().end(),
-                           b.captured().cells().begin(), b.captured().cells().end()))
+    ASSERT_TRUE(std::equal(a.covered().cells().begin(), a.covered().cells().end(),
+                           b.covered().cells().begin(), b.covered().cells().end()))
         << "move " << move;
     std::vector<BodyLoad> loads_a, loads_b;
     a.stream_collide();

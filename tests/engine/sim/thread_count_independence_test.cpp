@@ -2,7 +2,7 @@
 // kernel reduces its totals per row in order, the mapping traces each body
 // on its own and merges in (cell, body) order, and the IMB sums each body's
 // load over its covers in that order. Enough covered cells (about 700) that
-// the IMB collide and the mapping run in parallel; LES on, so the captured
+// the mapping runs in parallel; LES on, so the solid term's
 // tau* differs from cell to cell; one disk across the periodic seam.
 #include <gtest/gtest.h>
 #include <omp.h>
