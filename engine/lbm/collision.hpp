@@ -9,6 +9,9 @@
 // one zeroth, first and second moment per cell instead of 9 equilibria, 9
 // non-equilibria and 9 source terms. tests/engine/lbm/collision_form_test.cpp
 // checks it against the per-direction form of method.md to round-off.
+// The functions a kernel loop calls are always inlined: GCC's own limits
+// left relax_populations out of line in the covered cells' loop, which then
+// ran scalar and cost the dense bed 1.7x a step.
 #pragma once
 
 #include <cmath>
@@ -42,7 +45,7 @@ struct CellMoments {
   double inv_rho;  // 1 / rho, computed once for the LES
 };
 
-inline CellMoments cell_moments(const double (&f)[kQ], double accel_x, double accel_y) {
+[[gnu::always_inline]] inline CellMoments cell_moments(const double (&f)[kQ], double accel_x, double accel_y) {
   const double rho = f[0] + f[1] + f[2] + f[3] + f[4] + f[5] + f[6] + f[7] + f[8];
   const double jx = f[1] - f[3] + f[5] - f[6] - f[7] + f[8];
   const double jy = f[2] - f[4] + f[5] + f[6] - f[7] - f[8];
@@ -59,7 +62,7 @@ struct StressNeq {
 
 // Pi from the populations' second moment: the D2Q9 equilibrium's is exactly
 // rho (u_a u_b + c_s^2 delta_ab), so no per-direction equilibrium is needed.
-inline StressNeq stress_neq(const double (&f)[kQ], const CellMoments& m) {
+[[gnu::always_inline]] inline StressNeq stress_neq(const double (&f)[kQ], const CellMoments& m) {
   const double diagonals = f[5] + f[6] + f[7] + f[8];
   return {f[1] + f[3] + diagonals - m.rho * (m.ux * m.ux + kCs2),
           f[5] - f[6] + f[7] - f[8] - m.rho * m.ux * m.uy,
@@ -88,12 +91,12 @@ struct LesRelaxation {
   double omega;
 };
 // The closed form from Q = sqrt(2 Pi:Pi), shared by the 2D and 3D kernels.
-inline LesRelaxation smagorinsky_relaxation_from_norm(double tau0, double les_coefficient,
+[[gnu::always_inline]] inline LesRelaxation smagorinsky_relaxation_from_norm(double tau0, double les_coefficient,
                                                       double stress_norm, double inv_rho) {
   const double twice_tau = tau0 + std::sqrt(tau0 * tau0 + les_coefficient * stress_norm * inv_rho);
   return {0.5 * twice_tau, 2.0 / twice_tau};
 }
-inline LesRelaxation smagorinsky_relaxation(const RowRelaxation& row, double les_coefficient,
+[[gnu::always_inline]] inline LesRelaxation smagorinsky_relaxation(const RowRelaxation& row, double les_coefficient,
                                             const StressNeq& pi, double inv_rho) {
   const double two_pi_pi = 2.0 * (pi.xx * pi.xx + pi.yy * pi.yy) + 4.0 * pi.xy * pi.xy;
   return smagorinsky_relaxation_from_norm(row.tau0, les_coefficient, std::sqrt(two_pi_pi), inv_rho);
@@ -103,7 +106,7 @@ inline LesRelaxation smagorinsky_relaxation(const RowRelaxation& row, double les
 // adds it to keep * f_i; without kKeep it replaces f_i (not 0 * f_i, which
 // IEEE arithmetic would make the compiler load and multiply).
 template <bool kKeep>
-inline void hermite_populations(double (&f)[kQ], double keep, double a, double jx, double jy,
+[[gnu::always_inline]] inline void hermite_populations(double (&f)[kQ], double keep, double a, double jx, double jy,
                                 double sxx, double sxy, double syy) {
   constexpr double kRest = 4.0 / 9, kAxis = 1.0 / 9, kDiagonal = 1.0 / 36;
   const double trace = sxx + syy;
@@ -150,7 +153,7 @@ struct CellRelaxation {
 // Smagorinsky relaxation of populations f. Member by member, so that a loop
 // over cells that keeps the result in buffers still vectorizes.
 template <CollisionOperator kOp, bool kLes, bool kForce>
-inline CellRelaxation cell_relaxation(const double (&f)[kQ], const RowRelaxation row, double les_coefficient,
+[[gnu::always_inline]] inline CellRelaxation cell_relaxation(const double (&f)[kQ], const RowRelaxation row, double les_coefficient,
                                       double accel_x, double accel_y) {
   const CellMoments m = cell_moments(f, kForce ? accel_x : 0.0, kForce ? accel_y : 0.0);
   CellRelaxation r;
@@ -176,7 +179,7 @@ inline CellRelaxation cell_relaxation(const double (&f)[kQ], const RowRelaxation
 //   BGK:         f_i = (1 - omega) f_i + omega f_eq_i + (1 - omega/2) S_i
 // in the Hermite form of the file comment.
 template <CollisionOperator kOp, bool kForce>
-inline void relax_populations(double (&f)[kQ], const CellRelaxation& r, double accel_x, double accel_y) {
+[[gnu::always_inline]] inline void relax_populations(double (&f)[kQ], const CellRelaxation& r, double accel_x, double accel_y) {
   const double omega = r.omega;
   const double rho = r.rho, ux = r.ux, uy = r.uy;
   const double jx = rho * ux, jy = rho * uy;  // momentum with the half-force shift
@@ -217,7 +220,7 @@ inline void relax_populations(double (&f)[kQ], const CellRelaxation& r, double a
 struct SolidExchange {
   double x, y;
 };
-inline SolidExchange blend_solid_term(double (&f)[kQ], const double (&streamed)[kQ], const CellRelaxation& r,
+[[gnu::always_inline]] inline SolidExchange blend_solid_term(double (&f)[kQ], const double (&streamed)[kQ], const CellRelaxation& r,
                                       double weight, double solid_velocity_x, double solid_velocity_y) {
   double gained_x = 0, gained_y = 0;
 #pragma GCC unroll 9

@@ -130,11 +130,12 @@ inline RowSolid slot_solid(CoveredCells& covered, const CoveredCells::Run& r) {
           covered.solid_velocity_y() + shift, covered.gained_x() + shift, covered.gained_y() + shift};
 }
 
-// The calling thread's row of solid inputs and outputs for a span that
-// merges several runs across gaps: columns [x_begin, x_end) start as plain
-// fluid (solid fraction 0), then take the runs' slots. Scratch that lives
+// The calling thread's row of solid inputs and outputs for a span that is
+// not exactly one run (several runs and the gaps between them, or a run
+// widened to the SIMD grid): columns [x_begin, x_end) start as plain fluid
+// (solid fraction 0), then take the runs' slots. Scratch that lives
 // with the thread, so that no solver state depends on the thread count.
-inline RowSolid merged_span_solid(int nx, const CoveredCells& covered, std::span<const CoveredCells::Run> runs,
+inline RowSolid span_solid(int nx, const CoveredCells& covered, std::span<const CoveredCells::Run> runs,
                                   int x_begin, int x_end) {
   thread_local std::vector<double> storage;
   storage.resize(5 * static_cast<std::size_t>(nx));
@@ -156,7 +157,7 @@ inline RowSolid merged_span_solid(int nx, const CoveredCells& covered, std::span
   return {fraction, velocity_x, velocity_y, velocity_y + nx, velocity_y + 2 * nx};
 }
 
-// The momentum of a merged span's run columns into the runs' slots.
+// The momentum of such a span's run columns into the runs' slots.
 inline void copy_gained(CoveredCells& covered, std::span<const CoveredCells::Run> runs, const RowSolid& solid,
                         int x_begin, int x_end) {
   for (const CoveredCells::Run& r : runs) {
@@ -304,14 +305,21 @@ void collide_columns(const RowSources<Real>& rs, int x_begin, int x_end, const K
 // span: each span boundary costs the vectorised loop a prologue and an
 // epilogue, and a dense bed has about 40 short runs per row.
 inline constexpr int kCoveredSpanGap = 16;
+// Covered spans begin and end on a grid of this many columns from column 1
+// (one AVX-512 vector of doubles, two of AVX2), so that every span of a row,
+// covered or free, is whole vector iterations but the row's last: a span's
+// scalar remainder had been a third of the covered cells' time. The free
+// columns a covered span takes in have solid fraction 0.
+inline constexpr int kSimdColumns = 8;
 
 // One row: the two seam columns (which wrap periodically), then the
 // unit-stride interior. Without covered cells the interior is one span. With
-// them, only the covered spans (runs of covered cells, merged across gaps
-// under kCoveredSpanGap) take the solid term, the free columns between them
-// are collided as plain spans. A span of one run reads and writes its slots
-// directly; a merged span goes through the thread's scratch row, whose gap
-// columns are plain fluid.
+// them, only the covered spans (runs of covered cells widened to the
+// kSimdColumns grid, merged across gaps under kCoveredSpanGap) take the solid
+// term, the free columns between them are collided as plain spans. A span
+// that is exactly one run reads and writes its slots directly; any other goes
+// through the thread's scratch row, whose columns outside the runs are plain
+// fluid.
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce>
 FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
                                    CoveredCells& covered, int y, const double* wall_ax) {
@@ -333,26 +341,39 @@ FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelIn
   }
   const RowSources<Real> rs = row_sources(pass, k.boundary, y);
   const int interior_end = nx - 1;
+  // A run's interior columns, and the grid columns around them.
+  const auto interior_begin = [](const CoveredCells::Run& r) { return std::max(r.x_begin, 1); };
+  const auto interior_stop = [&](const CoveredCells::Run& r) { return std::min(r.x_end, interior_end); };
+  const auto grid_down = [](int column) { return 1 + (column - 1) / kSimdColumns * kSimdColumns; };
+  const auto grid_up = [&](int column) {
+    return std::min(interior_end, 1 + (column - 1 + kSimdColumns - 1) / kSimdColumns * kSimdColumns);
+  };
   int x = 1;
   for (std::size_t first = 0; first < runs.size();) {
-    std::size_t last = first;
-    while (last + 1 < runs.size() && runs[last + 1].x_begin - runs[last].x_end < kCoveredSpanGap) ++last;
-    const int span_begin = std::max(runs[first].x_begin, 1);
-    const int span_end = std::min(runs[last].x_end, interior_end);
-    if (span_end > span_begin) {
-      collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, span_begin, k, y, wall_ax, RowSolid{}, sums);
-      const std::span<const CoveredCells::Run> span_runs = runs.subspan(first, last - first + 1);
-      if (first == last) {
-        collide_columns<Real, kOp, kLes, kForce, kWallForce, true>(rs, span_begin, span_end, k, y, wall_ax,
-                                                                  slot_solid(covered, runs[first]), sums);
-      } else {
-        const RowSolid solid = merged_span_solid(nx, covered, span_runs, span_begin, span_end);
-        collide_columns<Real, kOp, kLes, kForce, kWallForce, true>(rs, span_begin, span_end, k, y, wall_ax, solid,
-                                                                  sums);
-        copy_gained(covered, span_runs, solid, span_begin, span_end);
-      }
-      x = span_end;
+    if (interior_stop(runs[first]) <= interior_begin(runs[first])) {  // a seam column alone
+      ++first;
+      continue;
     }
+    std::size_t last = first;
+    int span_end = grid_up(interior_stop(runs[first]));
+    while (last + 1 < runs.size() && interior_stop(runs[last + 1]) > interior_begin(runs[last + 1]) &&
+           interior_begin(runs[last + 1]) - interior_stop(runs[last]) < kCoveredSpanGap) {
+      ++last;
+      span_end = std::max(span_end, grid_up(interior_stop(runs[last])));
+    }
+    const int span_begin = std::max(grid_down(interior_begin(runs[first])), x);
+    collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, span_begin, k, y, wall_ax, RowSolid{}, sums);
+    const std::span<const CoveredCells::Run> span_runs = runs.subspan(first, last - first + 1);
+    if (first == last && span_begin == interior_begin(runs[first]) && span_end == interior_stop(runs[first])) {
+      collide_columns<Real, kOp, kLes, kForce, kWallForce, true>(rs, span_begin, span_end, k, y, wall_ax,
+                                                                slot_solid(covered, runs[first]), sums);
+    } else {
+      const RowSolid solid = span_solid(nx, covered, span_runs, span_begin, span_end);
+      collide_columns<Real, kOp, kLes, kForce, kWallForce, true>(rs, span_begin, span_end, k, y, wall_ax, solid,
+                                                                sums);
+      copy_gained(covered, span_runs, solid, span_begin, span_end);
+    }
+    x = span_end;
     first = last + 1;
   }
   collide_columns<Real, kOp, kLes, kForce, kWallForce, false>(rs, x, interior_end, k, y, wall_ax, RowSolid{}, sums);
