@@ -9,7 +9,7 @@ target_link_libraries(pf_engine PUBLIC pipeflow_options Eigen3::Eigen OpenMP::Op
 # multiply-add) differently; without contraction both round alike, so that a
 # run is bit-identical on any number of ranks (docs/method.md section 9).
 set_source_files_properties(lbm/pipe_fluid_solver.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-# The same for the 2D kernel, whose plain, LES and capturing instantiations of one cell's
+# The same for the 2D kernel, whose plain, LES and covered-cell instantiations of one cell's
 # arithmetic must round alike (a covered cell collides as its neighbours do; C_s = 0 through
 # the LES path is the plain operator bit for bit): contraction left to the compiler had them
 # differ once the rows with covered cells became one span (issue 16).

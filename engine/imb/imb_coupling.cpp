@@ -305,7 +305,8 @@ void ImbCoupling::collide(const lbm::FluidSolver& fluid, std::span<const SolidBo
         "map(bodies, fluid) before its stream_collide()");
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Motion& m = mapped_motion_[b];
-    if (m.vx != bodies[b].vx || m.vy != bodies[b].vy || m.omega != bodies[b].omega)
+    const bool spin_counts = parameters_.solid_velocity == SolidVelocity::kWithRotation;
+    if (m.vx != bodies[b].vx || m.vy != bodies[b].vy || (spin_counts && m.omega != bodies[b].omega))
       throw std::logic_error(
           "ImbCoupling::collide: a body's velocity changed after map(bodies, fluid); the fluid "
           "collided with the mapped one");

@@ -81,8 +81,9 @@ class ImbCoupling {
   // with the Noble-Torczynski solid term (lbm::CoveredCells,
   // docs/method.md section 5): each body's load, the opposite of the
   // momentum the solid term gave the fluid in its cells, shared by fraction.
-  // The bodies must be those of the last map(bodies, fluid), with the same
-  // velocities.
+  // The bodies must be those of the last map(bodies, fluid); a velocity that
+  // changed since (the spin under SolidVelocity::kWithRotation) is refused,
+  // as the fluid collided with the mapped one.
   void collide(const lbm::FluidSolver& fluid, std::span<const SolidBody> bodies,
                std::vector<BodyLoad>& loads) const;
 

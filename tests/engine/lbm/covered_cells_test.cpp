@@ -1,8 +1,9 @@
 // The fluid kernel's partially saturated cells (lbm::CoveredCells) in a dense bed's pattern
 // (many short covered runs per row, the seam columns among them, rows with none) and in a
-// sparse one (gaps of up to 40 columns, so that some runs are spans of their own, read and
-// written in their slots, and others share a span across a gap under the kernel's 16
-// columns), for both streaming schemes, with forcing, LES and the regularized operator.
+// sparse one (gaps of up to 40 columns, so that some runs are spans of their own and others
+// share a span across a gap under the kernel's 16 columns), spans widened to the kernel's
+// 8-column grid and one run on that grid, which the kernel reads and writes in its slots
+// directly, for both streaming schemes, with forcing, LES and the regularized operator.
 // - A covered cell of solid fraction 0 is plain fluid bit for bit, and gains no momentum.
 // - Otherwise each covered cell holds the Noble & Torczynski (1998) blend
 //   f' = (1 - B) f_fluid + B (f + Omega_s) of its own streamed populations (docs/method.md
@@ -42,12 +43,16 @@ FluidSolver perturbed_solver(StreamingScheme streaming) {
 }
 
 // Runs of 1-7 cells with gaps of 1 to max_gap, from column 0 in some rows, to column nx - 1
-// in others; row 4 has none.
+// in others; row 4 has one run alone, columns 9-24, whose ends lie on the kernel's 8-column
+// grid from column 1.
 std::vector<std::uint32_t> covered_pattern(int max_gap, std::mt19937_64& rng) {
   std::vector<std::uint32_t> covered;
   std::uniform_int_distribution<int> run(1, 7), gap(1, max_gap);
   for (int y = 0; y < kNy; ++y) {
-    if (y == 4) continue;
+    if (y == 4) {
+      for (int x = 9; x < 25; ++x) covered.push_back(static_cast<std::uint32_t>(y * kNx + x));
+      continue;
+    }
     for (int x = y % 2 == 0 ? 0 : gap(rng); x < kNx; x += gap(rng)) {
       for (const int end = std::min(kNx, x + run(rng)); x < end; ++x)
         covered.push_back(static_cast<std::uint32_t>(y * kNx + x));

@@ -133,7 +133,7 @@ TEST(ImbSolidFraction, RemergedBedGivesAFreshMapsLoadsBitForBit) {
   // takes some bodies across cell boundaries (their covers are re-merged into the kept ones),
   // moves others within their cells and leaves the rest at rest. The loads, summed in the
   // merged cover order, and the blended populations must be those of a fresh map's full merge
-  // bit for bit; so must the covered cells the fluid captures.
+  // bit for bit; so must the covered cells the fluid is handed.
   const int nx = 72, ny = 24;
   lbm::CollisionParameters p;
   p.tau0 = 0.7;

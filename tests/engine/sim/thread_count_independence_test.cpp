@@ -1,9 +1,11 @@
 // A coupled run is bit-identical for any OpenMP thread count: the fluid
-// kernel reduces its totals per row in order, the mapping traces each body
-// on its own and merges in (cell, body) order, and the IMB sums each body's
-// load over its covers in that order. Enough covered cells (about 700) that
-// the mapping runs in parallel; LES on, so the solid term's
-// tau* differs from cell to cell; one disk across the periodic seam.
+// kernel (with the covered cells' solid term) runs its rows in parallel and
+// reduces its totals per row in order, the mapping merges in (cell, body)
+// order, and the IMB sums each body's load over its covers in that order.
+// About 700 covered cells, spread over the rows of both threads; LES on, so
+// the solid term's tau* differs from cell to cell; one disk across the
+// periodic seam. (Six disks: the mapping traces bodies in parallel only
+// from 33 on, which the dense-bed runs exercise.)
 #include <gtest/gtest.h>
 #include <omp.h>
 
