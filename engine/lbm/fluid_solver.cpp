@@ -96,7 +96,6 @@ RowSources<Real> cell_pointers(const LatticePass<Real>& pass, BoundaryY boundary
 }
 
 // What the kernel needs besides the lattice pass.
-template <class Real>
 struct KernelInputs {
   BoundaryY boundary;
   SolidWeighting weighting;  // of the covered cells' solid term
@@ -130,6 +129,15 @@ inline RowSolid slot_solid(CoveredCells& covered, const CoveredCells::Run& r) {
           covered.solid_velocity_y() + shift, covered.gained_x() + shift, covered.gained_y() + shift};
 }
 
+// visit(x, slot) for every column x in [x_begin, x_end) of the runs, with its slot.
+template <class Visit>
+void for_each_run_column(std::span<const CoveredCells::Run> runs, int x_begin, int x_end, Visit&& visit) {
+  for (const CoveredCells::Run& r : runs) {
+    const int begin = std::max(r.x_begin, x_begin), end = std::min(r.x_end, x_end);
+    for (int x = begin; x < end; ++x) visit(x, r.first_slot + (x - r.x_begin));
+  }
+}
+
 // The calling thread's row of solid inputs and outputs for a span that is
 // not exactly one run (several runs and the gaps between them, or a run
 // widened to the SIMD grid): columns [x_begin, x_end) start as plain fluid
@@ -145,29 +153,21 @@ inline RowSolid span_solid(int nx, const CoveredCells& covered, std::span<const 
   std::fill(fraction + x_begin, fraction + x_end, 0.0);
   std::fill(velocity_x + x_begin, velocity_x + x_end, 0.0);
   std::fill(velocity_y + x_begin, velocity_y + x_end, 0.0);
-  for (const CoveredCells::Run& r : runs) {
-    const int begin = std::max(r.x_begin, x_begin), end = std::min(r.x_end, x_end);
-    const std::size_t slot = r.first_slot + (begin - r.x_begin);
-    for (int x = begin; x < end; ++x) {
-      fraction[x] = covered.solid_fraction()[slot + (x - begin)];
-      velocity_x[x] = covered.solid_velocity_x()[slot + (x - begin)];
-      velocity_y[x] = covered.solid_velocity_y()[slot + (x - begin)];
-    }
-  }
+  for_each_run_column(runs, x_begin, x_end, [&](int x, std::size_t slot) {
+    fraction[x] = covered.solid_fraction()[slot];
+    velocity_x[x] = covered.solid_velocity_x()[slot];
+    velocity_y[x] = covered.solid_velocity_y()[slot];
+  });
   return {fraction, velocity_x, velocity_y, velocity_y + nx, velocity_y + 2 * nx};
 }
 
 // The momentum of such a span's run columns into the runs' slots.
 inline void copy_gained(CoveredCells& covered, std::span<const CoveredCells::Run> runs, const RowSolid& solid,
                         int x_begin, int x_end) {
-  for (const CoveredCells::Run& r : runs) {
-    const int begin = std::max(r.x_begin, x_begin), end = std::min(r.x_end, x_end);
-    const std::size_t slot = r.first_slot + (begin - r.x_begin);
-    for (int x = begin; x < end; ++x) {
-      covered.gained_x()[slot + (x - begin)] = solid.gained_x[x];
-      covered.gained_y()[slot + (x - begin)] = solid.gained_y[x];
-    }
-  }
+  for_each_run_column(runs, x_begin, x_end, [&](int x, std::size_t slot) {
+    covered.gained_x()[slot] = solid.gained_x[x];
+    covered.gained_y()[slot] = solid.gained_y[x];
+  });
 }
 
 // The relaxation of every cell of a run of at most kLesChunk cells
@@ -189,7 +189,7 @@ struct RunRelaxation {
 // run, as a loop of its own (les_pass.hpp).
 template <class Real, CollisionOperator kOp, bool kForce, bool kWallForce>
 void les_relaxation_pass(const RowSources<Real> rs, int x_begin, int x_end, const RowRelaxation row,
-                         const KernelInputs<Real>& k, const double* wall_ax, RunRelaxation& run) {
+                         const KernelInputs& k, const double* wall_ax, RunRelaxation& run) {
   constexpr bool kForced = kForce || kWallForce;
   const double tau0 = row.tau0, omega0 = row.omega0, les_coefficient = k.les_coefficient;
 #pragma omp simd
@@ -227,7 +227,7 @@ void les_relaxation_pass(const RowSources<Real> rs, int x_begin, int x_end, cons
 // column's wall acceleration wall_ax[x].
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCovered>
 void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_tau, double row_omega,
-                  const RunRelaxation* run, const KernelInputs<Real>& k, const double* wall_ax,
+                  const RunRelaxation* run, const KernelInputs& k, const double* wall_ax,
                   const RowSolid& solid, RowSums& sums) {
   constexpr bool kForced = kForce || kWallForce;
   constexpr bool kReadsPopulations = !kLes || kCovered || kOp == CollisionOperator::kBgk;
@@ -263,9 +263,8 @@ void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_
     }();
     relax_populations<kOp, kForced>(f, r, cell_ax, k.accel_y);
     if constexpr (kCovered) {
-      const double eps = solid_fraction[x];
-      // A fully covered cell has B = 1 under either weighting.
-      const double weight = eps < 1.0 ? solid_weight(weighting, eps, r.tau) : 1.0;
+      // B = 1 exactly at eps = 1 under either weighting (t / t).
+      const double weight = solid_weight(weighting, solid_fraction[x], r.tau);
       const SolidExchange gained = blend_solid_term(f, streamed, r, weight, solid_velocity_x[x], solid_velocity_y[x]);
       gained_x[x] = gained.x;
       gained_y[x] = gained.y;
@@ -283,7 +282,7 @@ void collide_span(const RowSources<Real> rs, int x_begin, int x_end, double row_
 }
 
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce, bool kCovered>
-void collide_columns(const RowSources<Real>& rs, int x_begin, int x_end, const KernelInputs<Real>& k, int y,
+void collide_columns(const RowSources<Real>& rs, int x_begin, int x_end, const KernelInputs& k, int y,
                      const double* wall_ax, const RowSolid& solid, RowSums& sums) {
   if (x_end <= x_begin) return;
   const RowRelaxation& row = k.rows[y];
@@ -321,7 +320,7 @@ inline constexpr int kSimdColumns = 8;
 // through the thread's scratch row, whose columns outside the runs are plain
 // fluid.
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce, bool kWallForce>
-FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
+FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelInputs& k,
                                    CoveredCells& covered, int y, const double* wall_ax) {
   const std::span<const CoveredCells::Run> runs = covered.row_runs(y);
   const int nx = pass.in->nx();
@@ -383,7 +382,7 @@ FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelIn
 // Totals are reduced per row, then over rows in order: the sums do not depend
 // on the thread count, so a run is bit-reproducible with any number of threads.
 template <class Real, CollisionOperator kOp, bool kLes, bool kForce>
-FluidStepTotals stream_collide_kernel(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
+FluidStepTotals stream_collide_kernel(const LatticePass<Real>& pass, const KernelInputs& k,
                                       CoveredCells& covered,
                                       std::vector<FluidStepTotals>& rows) {
   const int ny = pass.in->ny();
@@ -407,7 +406,7 @@ FluidStepTotals stream_collide_kernel(const LatticePass<Real>& pass, const Kerne
 }
 
 template <class Real, CollisionOperator kOp, bool kLes>
-FluidStepTotals dispatch_force(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
+FluidStepTotals dispatch_force(const LatticePass<Real>& pass, const KernelInputs& k,
                                CoveredCells& covered, std::vector<FluidStepTotals>& rows) {
   if (k.accel_x != 0.0 || k.accel_y != 0.0)
     return stream_collide_kernel<Real, kOp, kLes, true>(pass, k, covered, rows);
@@ -415,14 +414,14 @@ FluidStepTotals dispatch_force(const LatticePass<Real>& pass, const KernelInputs
 }
 
 template <class Real, CollisionOperator kOp>
-FluidStepTotals dispatch_les(const LatticePass<Real>& pass, const KernelInputs<Real>& k, bool les,
+FluidStepTotals dispatch_les(const LatticePass<Real>& pass, const KernelInputs& k, bool les,
                              CoveredCells& covered, std::vector<FluidStepTotals>& rows) {
   if (les) return dispatch_force<Real, kOp, true>(pass, k, covered, rows);
   return dispatch_force<Real, kOp, false>(pass, k, covered, rows);
 }
 
 template <class Real>
-FluidStepTotals dispatch_operator(const LatticePass<Real>& pass, const KernelInputs<Real>& k,
+FluidStepTotals dispatch_operator(const LatticePass<Real>& pass, const KernelInputs& k,
                                   CollisionOperator op, bool les, CoveredCells& covered,
                                   std::vector<FluidStepTotals>& rows) {
   if (op == CollisionOperator::kRegularized)
@@ -516,7 +515,7 @@ FluidStepTotals FluidSolver::stream_collide_on(BasicLbmField<Real>& lattice, Bas
   if (streaming_ == StreamingScheme::kAa)
     pass = {streamed_in_place_ ? PassKind::kAaLocal : PassKind::kAaNeighbour, &lattice, &lattice};
   const double cs = collision_.smagorinsky_constant;
-  const KernelInputs<Real> k{boundary_, covered_.weighting(), rows_.data(), 18.0 * cs * cs, accel_x_,
+  const KernelInputs k{boundary_, covered_.weighting(), rows_.data(), 18.0 * cs * cs, accel_x_,
                              accel_y_,  wall_ax_bottom_,      wall_ax_top_};
   return dispatch_operator(pass, k, collision_.op, cs != 0.0, covered_, row_totals_);
 }
