@@ -31,7 +31,10 @@ CircleQuadrants::VerticalLine CircleQuadrants::vertical(double x) const {
 CircleQuadrants::HorizontalLine CircleQuadrants::horizontal(double y) const {
   if (y <= -r_ || y >= r_) return {y, 0.0, 0.0, 0.0};
   const double a = std::sqrt(r_ * r_ - y * y);
-  return {y, a, half_chord_integral(a, r_), half_chord_integral(-a, r_)};
+  // The antiderivative is odd to the bit (asin is, and every other step is a
+  // product or sum whose sign flips exactly): one arcsine for both ends.
+  const double integral_plus = half_chord_integral(a, r_);
+  return {y, a, integral_plus, -integral_plus};
 }
 
 // Integral over X (within [-r, r], X <= x) of the chord height inside Y <= y:
@@ -60,7 +63,11 @@ double CircleQuadrants::quadrant(const VerticalLine& x, const HorizontalLine& y)
 double CircleQuadrants::rectangle(const VerticalLine& x0, const VerticalLine& x1,
                                   const HorizontalLine& y0, const HorizontalLine& y1,
                                   double cell_area) const {
-  const double area = quadrant(x1, y1) - quadrant(x0, y1) - quadrant(x1, y0) + quadrant(x0, y0);
+  return rectangle(quadrant(x0, y0), quadrant(x1, y0), quadrant(x0, y1), quadrant(x1, y1), cell_area);
+}
+
+double CircleQuadrants::rectangle(double q00, double q10, double q01, double q11, double cell_area) {
+  const double area = q11 - q01 - q10 + q00;
   return std::clamp(area, 0.0, cell_area);
 }
 

@@ -12,9 +12,9 @@ double circle_rectangle_area(double cx, double cy, double r, double x0, double y
 
 // The same areas over a grid of cells: the quadrant areas are built from
 // antiderivatives of the half-chord that depend on one grid line each, so a
-// disk's ring of cut cells costs one arcsine per vertical line and two per
-// horizontal line instead of up to 24 per cell. Bit-identical to
-// circle_rectangle_area. Coordinates are relative to the centre.
+// disk's ring of cut cells costs one arcsine per grid line instead of up to
+// 24 per cell. Bit-identical to circle_rectangle_area. Coordinates are
+// relative to the centre.
 class CircleQuadrants {
  public:
   struct VerticalLine {
@@ -35,6 +35,9 @@ class CircleQuadrants {
   // Area inside [x0, x1] x [y0, y1], clamped to [0, cell_area].
   double rectangle(const VerticalLine& x0, const VerticalLine& x1, const HorizontalLine& y0,
                    const HorizontalLine& y1, double cell_area) const;
+  // The same from the quadrant areas at its corners (q10 = quadrant(x1, y0)),
+  // for a grid of cells that share them.
+  static double rectangle(double q00, double q10, double q01, double q11, double cell_area);
 
  private:
   double r_;

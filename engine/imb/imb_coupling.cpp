@@ -3,30 +3,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "engine/imb/circle_cell_area.hpp"
-#include "engine/lbm/streaming.hpp"
 
 namespace pf::imb {
 
 namespace {
 
-// The covered area of cell [i, i+1] x [j, j+1]: 1 or 0 from the nearest and
-// farthest points of the cell where that decides, the exact closed form only
-// for the ring of cells the circle cuts (from the grid lines' antiderivatives).
-double cell_area(const SolidBody& body, const CircleQuadrants& quadrants,
-                 const CircleQuadrants::VerticalLine* left, const CircleQuadrants::HorizontalLine* bottom,
-                 int i, int j) {
-  const double r2 = body.radius * body.radius;
-  const double dx0 = i - body.x, dx1 = i + 1 - body.x;
-  const double dy0 = j - body.y, dy1 = j + 1 - body.y;
-  const double far_x = std::max(dx0 * dx0, dx1 * dx1), far_y = std::max(dy0 * dy0, dy1 * dy1);
-  if (far_x + far_y <= r2) return 1.0;
-  const double near_x = dx0 > 0 ? dx0 : (dx1 < 0 ? dx1 : 0.0);
-  const double near_y = dy0 > 0 ? dy0 : (dy1 < 0 ? dy1 : 0.0);
-  if (near_x * near_x + near_y * near_y >= r2) return 0.0;
-  return quadrants.rectangle(left[0], left[1], bottom[0], bottom[1], 1.0);
+// The squared distances from a circle's centre coordinate c to the farthest
+// and nearest points of the grid interval [i, i + 1]: a cell lies inside the
+// circle when its farthest point does, outside when its nearest point does,
+// and is cut by it otherwise. Per column and per row, not per cell.
+struct IntervalReach {
+  double far2, near2;
+};
+IntervalReach interval_reach(int i, double c) {
+  const double d0 = i - c, d1 = i + 1 - c;
+  const double near = d0 > 0 ? d0 : (d1 < 0 ? d1 : 0.0);
+  return {std::max(d0 * d0, d1 * d1), near * near};
 }
 
 template <class Cover>
@@ -39,6 +35,12 @@ bool same_cells(const std::vector<Cover>& a, const std::vector<Cover>& b) {
 
 enum BodyChange : char { kUnmoved = 0, kMovedWithinItsCells = 1, kCellsChanged = 2 };
 
+// Sorted and without repeats.
+void sort_unique(std::vector<std::uint32_t>& cells) {
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+}
+
 }  // namespace
 
 ImbCoupling::ImbCoupling(int nx, int ny, const ImbParameters& parameters, lbm::BoundaryY boundary)
@@ -46,18 +48,19 @@ ImbCoupling::ImbCoupling(int nx, int ny, const ImbParameters& parameters, lbm::B
       ny_(ny),
       parameters_(parameters),
       boundary_(boundary),
+      cover_count_(static_cast<std::size_t>(nx) * ny, 0),
+      slot_of_(static_cast<std::size_t>(nx) * ny, kNoSlot),
       solid_fraction_(static_cast<std::size_t>(nx) * ny, 0.0) {}
 
 void ImbCoupling::set_static_solid(std::span<const std::uint32_t> cells) {
-  static_covers_.clear();
-  for (const std::uint32_t cell : cells) {
+  static_cells_.assign(cells.begin(), cells.end());
+  for (const std::uint32_t cell : static_cells_)
     if (cell >= solid_fraction_.size()) throw std::out_of_range("static solid cell off the lattice");
-    static_covers_.push_back({cell, kStaticSolid, 0, 1.0, 0.0, 0.0});
-  }
+  sort_unique(static_cells_);
   static_changed_ = true;
 }
 
-void ImbCoupling::trace_body(const SolidBody& body, int index, std::vector<Cover>& covers) const {
+void ImbCoupling::trace_body(const SolidBody& body, std::vector<Cover>& covers) const {
   covers.clear();
   const int i0 = static_cast<int>(std::floor(body.x - body.radius));
   const int i1 = static_cast<int>(std::floor(body.x + body.radius));
@@ -65,23 +68,50 @@ void ImbCoupling::trace_body(const SolidBody& body, int index, std::vector<Cover
   const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor(body.y + body.radius)));
   if (j1 < j0) return;
   const CircleQuadrants quadrants(body.radius);
-  // The calling thread's grid lines: a bed traces hundreds of bodies a step.
+  // The calling thread's grid lines and the quadrant areas at the grid's
+  // corners, each computed once (a cut cell shares two corners with each of
+  // its neighbours in the ring): a bed traces hundreds of bodies a step.
   thread_local std::vector<CircleQuadrants::VerticalLine> columns;
   thread_local std::vector<CircleQuadrants::HorizontalLine> rows;
-  columns.resize(i1 - i0 + 2);
+  thread_local std::vector<double> corners;
+  const int width = i1 - i0 + 2;
+  columns.resize(width);
   rows.resize(j1 - j0 + 2);
+  corners.assign(static_cast<std::size_t>(width) * rows.size(), std::numeric_limits<double>::quiet_NaN());
   for (int i = i0; i <= i1 + 1; ++i) columns[i - i0] = quadrants.vertical(i - body.x);
   for (int j = j0; j <= j1 + 1; ++j) rows[j - j0] = quadrants.horizontal(j - body.y);
+  const auto corner = [&](int ci, int cj) {
+    double& q = corners[static_cast<std::size_t>(cj) * width + ci];
+    if (std::isnan(q)) q = quadrants.quadrant(columns[ci], rows[cj]);
+    return q;
+  };
+  thread_local std::vector<IntervalReach> column_reach;
+  column_reach.resize(width - 1);
+  for (int i = i0; i <= i1; ++i) column_reach[i - i0] = interval_reach(i, body.x);
+  const double r2 = body.radius * body.radius;
+  // Column i's periodic image, stepped along instead of a division per cell.
+  const int first_column = ((i0 % nx_) + nx_) % nx_;
   for (int j = j0; j <= j1; ++j) {
-    for (int i = i0; i <= i1; ++i) {
-      const double area = cell_area(body, quadrants, &columns[i - i0], &rows[j - j0], i, j);
+    const IntervalReach row = interval_reach(j, body.y);
+    int wrapped = first_column;
+    for (int i = i0; i <= i1; ++i, wrapped = wrapped + 1 == nx_ ? 0 : wrapped + 1) {
+      const IntervalReach& column = column_reach[i - i0];
+      const bool inside = column.far2 + row.far2 <= r2;
+      if (!inside && column.near2 + row.near2 >= r2) continue;
+      const int ci = i - i0, cj = j - j0;
+      const double area =
+          inside
+              ? 1.0
+              : CircleQuadrants::rectangle(corner(ci, cj), corner(ci + 1, cj), corner(ci, cj + 1),
+                                           corner(ci + 1, cj + 1), 1.0);
       if (area <= 0.0) continue;
-      const int wrapped = lbm::wrap(((i % nx_) + nx_) % nx_, nx_);
       const std::uint32_t cell = static_cast<std::uint32_t>(j) * nx_ + wrapped;
-      covers.push_back({cell, index, static_cast<std::uint32_t>(covers.size()), area,
-                        i + 0.5 - body.x, j + 0.5 - body.y});
+      covers.push_back({cell, area, i + 0.5 - body.x, j + 0.5 - body.y});
     }
   }
+  // Across the periodic seam a row's wrapped cells come out of order.
+  if (i0 < 0 || i1 >= nx_)
+    std::stable_sort(covers.begin(), covers.end(), [](const Cover& a, const Cover& b) { return a.cell < b.cell; });
 }
 
 void ImbCoupling::map(std::span<const SolidBody> bodies) {
@@ -99,7 +129,7 @@ void ImbCoupling::map(std::span<const SolidBody> bodies) {
     BodyGeometry& g = geometry_[b];
     const SolidBody& body = bodies[b];
     if (g.mapped && g.x == body.x && g.y == body.y && g.radius == body.radius) continue;
-    trace_body(body, static_cast<int>(b), traced_[b]);
+    trace_body(body, traced_[b]);
     const bool same = g.mapped && same_cells(g.covers, traced_[b]);
     cells_changed_[b] = same ? kMovedWithinItsCells : kCellsChanged;
     g.covers.swap(traced_[b]);
@@ -109,21 +139,88 @@ void ImbCoupling::map(std::span<const SolidBody> bodies) {
     g.mapped = true;
   }
   if (new_set || static_changed_) {
-    merge_covers();
-    return;
+    rebuild_covered_cells();
+  } else if (std::find(cells_changed_.begin(), cells_changed_.end(), kCellsChanged) != cells_changed_.end()) {
+    update_covered_cells();
+  } else if (std::find(cells_changed_.begin(), cells_changed_.end(), kMovedWithinItsCells) ==
+             cells_changed_.end()) {
+    return;  // nothing moved
   }
-  if (std::find(cells_changed_.begin(), cells_changed_.end(), kCellsChanged) != cells_changed_.end()) {
-    remerge_changed_bodies();
-    return;
+  refresh_fractions();
+}
+
+void ImbCoupling::rebuild_covered_cells() {
+  for (const std::uint32_t cell : cells_) {
+    cover_count_[cell] = 0;
+    slot_of_[cell] = kNoSlot;
+    solid_fraction_[cell] = 0.0;
   }
-  bool moved = false;
-  for (std::size_t b = 0; b < n; ++b) {
-    if (cells_changed_[b] == kUnmoved) continue;
-    moved = true;
-    const BodyGeometry& g = geometry_[b];
-    for (std::size_t j = 0; j < g.covers.size(); ++j) covers_[g.merged_at[j]] = g.covers[j];
+  cells_.assign(static_cells_.begin(), static_cells_.end());
+  for (const std::uint32_t cell : static_cells_) ++cover_count_[cell];
+  for (const BodyGeometry& g : geometry_)
+    for (const Cover& c : g.covers) {
+      ++cover_count_[c.cell];
+      cells_.push_back(c.cell);
+    }
+  sort_unique(cells_);
+  for (std::size_t k = 0; k < cells_.size(); ++k) slot_of_[cells_[k]] = static_cast<std::uint32_t>(k);
+  static_changed_ = false;
+  ++generation_;
+}
+
+// A bed's bodies cross cell boundaries a few at a time: only the cells that gained their first
+// cover or lost their last are edited into the list, in one pass that also renumbers the slots.
+void ImbCoupling::update_covered_cells() {
+  entering_.clear();
+  leaving_.clear();
+  for (std::size_t b = 0; b < geometry_.size(); ++b) {
+    if (cells_changed_[b] != kCellsChanged) continue;
+    for (const Cover& c : traced_[b]) --cover_count_[c.cell];
+    for (const Cover& c : geometry_[b].covers) ++cover_count_[c.cell];
   }
-  if (moved) refresh_fractions();
+  for (std::size_t b = 0; b < geometry_.size(); ++b) {
+    if (cells_changed_[b] != kCellsChanged) continue;
+    for (const Cover& c : traced_[b])
+      if (cover_count_[c.cell] == 0) leaving_.push_back(c.cell);
+    for (const Cover& c : geometry_[b].covers)
+      if (slot_of_[c.cell] == kNoSlot) entering_.push_back(c.cell);
+  }
+  if (entering_.empty() && leaving_.empty()) return;
+  sort_unique(entering_);
+  sort_unique(leaving_);
+  for (const std::uint32_t cell : leaving_) {
+    slot_of_[cell] = kNoSlot;
+    solid_fraction_[cell] = 0.0;
+  }
+  // Every kept cell in order, the entering ones between them.
+  edited_cells_.clear();
+  auto enter = entering_.cbegin();
+  auto leave = leaving_.cbegin();
+  for (const std::uint32_t cell : cells_) {
+    if (leave != leaving_.cend() && *leave == cell) {
+      ++leave;
+      continue;
+    }
+    for (; enter != entering_.cend() && *enter < cell; ++enter) edited_cells_.push_back(*enter);
+    edited_cells_.push_back(cell);
+  }
+  edited_cells_.insert(edited_cells_.end(), enter, entering_.cend());
+  cells_.swap(edited_cells_);
+  for (std::size_t k = 0; k < cells_.size(); ++k) slot_of_[cells_[k]] = static_cast<std::uint32_t>(k);
+  ++generation_;
+}
+
+void ImbCoupling::refresh_fractions() {
+  slot_fraction_.assign(cells_.size(), 0.0);
+  covered_fraction_.assign(cells_.size(), 0.0);
+  const auto add = [this](std::uint32_t k, double fraction) {
+    slot_fraction_[k] = std::min(1.0, slot_fraction_[k] + fraction);
+    covered_fraction_[k] += fraction;
+  };
+  for (const std::uint32_t cell : static_cells_) add(slot_of_[cell], 1.0);
+  for (const BodyGeometry& g : geometry_)
+    for (const Cover& c : g.covers) add(slot(c), c.fraction);
+  for (std::size_t k = 0; k < cells_.size(); ++k) solid_fraction_[cells_[k]] = slot_fraction_[k];
 }
 
 void ImbCoupling::map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid) {
@@ -135,162 +232,58 @@ void ImbCoupling::map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid
   }
   lbm::CoveredCells& covered = fluid.covered();
   covered.set_weighting(parameters_.weighting);
-  double* const fraction = covered.solid_fraction();
+  const std::size_t n = cells_.size();
+  std::copy(slot_fraction_.begin(), slot_fraction_.end(), covered.solid_fraction());
+  // Per cell, the solid velocity is the fraction-weighted mean over the bodies
+  // in it (one body for all but a few cells, whose velocity is the cell's);
+  // the static solid is at rest.
   double* const velocity_x = covered.solid_velocity_x();
   double* const velocity_y = covered.solid_velocity_y();
-  const auto cover_velocity = [&](const Cover& cover, double& vx, double& vy) {
-    vx = vy = 0;
-    if (cover.body == kStaticSolid) return;  // at rest
-    const SolidBody& b = bodies[cover.body];
-    vx = b.vx;
-    vy = b.vy;
-    if (parameters_.solid_velocity == SolidVelocity::kWithRotation) {
-      vx -= b.omega * cover.ry;
-      vy += b.omega * cover.rx;
+  std::fill(velocity_x, velocity_x + n, 0.0);
+  std::fill(velocity_y, velocity_y + n, 0.0);
+  const bool with_rotation = parameters_.solid_velocity == SolidVelocity::kWithRotation;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const SolidBody& body = bodies[b];
+    for (const Cover& c : geometry_[b].covers) {
+      double vx = body.vx, vy = body.vy;
+      if (with_rotation) {
+        vx -= body.omega * c.ry;
+        vy += body.omega * c.rx;
+      }
+      const std::uint32_t k = slot(c);
+      if (cover_count_[c.cell] == 1) {
+        velocity_x[k] = vx;
+        velocity_y[k] = vy;
+      } else {
+        velocity_x[k] += c.fraction * vx;
+        velocity_y[k] += c.fraction * vy;
+      }
     }
-  };
-  // Per cell, the solid velocity is the fraction-weighted mean over the bodies
-  // in it (one body for all but a few cells, whose velocity is the cell's).
-  const std::size_t n = cells_.size();
+  }
   for (std::size_t k = 0; k < n; ++k) {
-    fraction[k] = solid_fraction_[cells_[k]];
-    if (cell_starts_[k + 1] - cell_starts_[k] == 1) {
-      cover_velocity(covers_[cell_starts_[k]], velocity_x[k], velocity_y[k]);
-      continue;
-    }
-    double us_x = 0, us_y = 0, covered_fraction = 0;
-    for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) {
-      double vx, vy;
-      cover_velocity(covers_[c], vx, vy);
-      covered_fraction += covers_[c].fraction;
-      us_x += covers_[c].fraction * vx;
-      us_y += covers_[c].fraction * vy;
-    }
-    const double inv_covered = 1.0 / covered_fraction;
-    velocity_x[k] = us_x * inv_covered;
-    velocity_y[k] = us_y * inv_covered;
+    if (cover_count_[cells_[k]] == 1) continue;
+    const double inv_covered = 1.0 / covered_fraction_[k];
+    velocity_x[k] *= inv_covered;
+    velocity_y[k] *= inv_covered;
   }
   mapped_motion_.resize(bodies.size());
   for (std::size_t b = 0; b < bodies.size(); ++b)
     mapped_motion_[b] = {bodies[b].vx, bodies[b].vy, bodies[b].omega};
 }
 
-namespace {
-
-// A stable counting sort of `in` into `out` by key(cover) in [0, buckets).
-template <class Cover, class Key>
-void stable_bucket_sort(const std::vector<Cover>& in, std::vector<Cover>& out, int buckets, Key key,
-                        std::vector<std::size_t>& offsets) {
-  offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);
-  for (const Cover& c : in) ++offsets[key(c) + 1];
-  for (int b = 0; b < buckets; ++b) offsets[b + 1] += offsets[b];
-  out.resize(in.size());
-  for (const Cover& c : in) out[offsets[key(c)]++] = c;
-}
-
-}  // namespace
-
-// All covers in (cell, body) order: the static solid's first (its body index is -1), then each
-// body's in index order, sorted stably by column and then by row. The two passes are linear in
-// the covers; an insertion sort within each row went quadratic for a bed with tens of bodies per
-// row, and was 15% of a 300-bead run's time.
-void ImbCoupling::merge_covers() {
-  for (std::uint32_t c : cells_) solid_fraction_[c] = 0.0;
-  unsorted_covers_.assign(static_covers_.begin(), static_covers_.end());
-  for (const BodyGeometry& g : geometry_)
-    unsorted_covers_.insert(unsorted_covers_.end(), g.covers.begin(), g.covers.end());
-  const std::uint32_t nx = static_cast<std::uint32_t>(nx_);
-  stable_bucket_sort(unsorted_covers_, sorted_by_column_, nx_,
-                     [nx](const Cover& c) { return c.cell % nx; }, bucket_offsets_);
-  stable_bucket_sort(sorted_by_column_, covers_, ny_, [nx](const Cover& c) { return c.cell / nx; },
-                     bucket_offsets_);
-  index_merged_covers();
-}
-
-namespace {
-
-// The order merge_covers() leaves covers in: by cell, then by body (the static solid's -1
-// first), then in the body's own tracing order. It is a total order on one map's covers.
-template <class Cover>
-bool merged_before(const Cover& a, const Cover& b) {
-  if (a.cell != b.cell) return a.cell < b.cell;
-  if (a.body != b.body) return a.body < b.body;
-  return a.index_in_body < b.index_in_body;
-}
-
-}  // namespace
-
-// A bed's bodies cross cell boundaries a few at a time: their fresh covers, sorted, are merged
-// into the kept ones in one linear pass, instead of re-sorting every body's covers. The order
-// is merge_covers()'s exactly, so the loads summed in that order are the same bits.
-void ImbCoupling::remerge_changed_bodies() {
-  fresh_covers_.clear();
-  for (std::size_t b = 0; b < geometry_.size(); ++b) {
-    const BodyGeometry& g = geometry_[b];
-    if (cells_changed_[b] == kCellsChanged) {
-      fresh_covers_.insert(fresh_covers_.end(), g.covers.begin(), g.covers.end());
-    } else if (cells_changed_[b] == kMovedWithinItsCells) {
-      for (std::size_t j = 0; j < g.covers.size(); ++j) covers_[g.merged_at[j]] = g.covers[j];
-    }
-  }
-  std::sort(fresh_covers_.begin(), fresh_covers_.end(), merged_before<Cover>);
-  for (std::uint32_t c : cells_) solid_fraction_[c] = 0.0;
-  const auto kept = [this](const Cover& c) {
-    return c.body == kStaticSolid || cells_changed_[c.body] != kCellsChanged;
-  };
-  remerged_.clear();
-  auto fresh = fresh_covers_.cbegin();
-  for (const Cover& old : covers_) {
-    if (!kept(old)) continue;
-    for (; fresh != fresh_covers_.cend() && merged_before(*fresh, old); ++fresh) remerged_.push_back(*fresh);
-    remerged_.push_back(old);
-  }
-  remerged_.insert(remerged_.end(), fresh, fresh_covers_.cend());
-  covers_.swap(remerged_);
-  index_merged_covers();
-}
-
-void ImbCoupling::index_merged_covers() {
-  for (BodyGeometry& g : geometry_) g.merged_at.resize(g.covers.size());
-  cell_starts_.clear();
-  cells_.clear();
-  for (std::size_t k = 0; k < covers_.size(); ++k) {
-    if (covers_[k].body != kStaticSolid)
-      geometry_[covers_[k].body].merged_at[covers_[k].index_in_body] = static_cast<std::uint32_t>(k);
-    if (k == 0 || covers_[k].cell != covers_[k - 1].cell) {
-      cell_starts_.push_back(k);
-      cells_.push_back(covers_[k].cell);
-    }
-  }
-  cell_starts_.push_back(covers_.size());
-  static_changed_ = false;
-  ++generation_;
-  refresh_fractions();
-}
-
-void ImbCoupling::refresh_fractions() {
-  for (std::size_t k = 0; k < cells_.size(); ++k) {
-    double eps = 0.0;
-    for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c)
-      eps = std::min(1.0, eps + covers_[c].fraction);
-    solid_fraction_[cells_[k]] = eps;
-  }
-}
-
 void ImbCoupling::blend_solid_velocity(std::span<const SolidBody> bodies, std::span<double> ux,
                                        std::span<double> uy) const {
+  std::vector<double> vx(cells_.size(), 0.0), vy(cells_.size(), 0.0);
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    for (const Cover& c : geometry_[b].covers) {
+      vx[slot(c)] += c.fraction * bodies[b].vx;
+      vy[slot(c)] += c.fraction * bodies[b].vy;
+    }
   for (std::size_t k = 0; k < cells_.size(); ++k) {
     const std::uint32_t cell = cells_[k];
-    double sum = 0, vx = 0, vy = 0;
-    for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) {
-      sum += covers_[c].fraction;
-      if (covers_[c].body == kStaticSolid) continue;  // at rest
-      vx += covers_[c].fraction * bodies[covers_[c].body].vx;
-      vy += covers_[c].fraction * bodies[covers_[c].body].vy;
-    }
     const double eps = solid_fraction_[cell];
-    ux[cell] = (1.0 - eps) * ux[cell] + eps * vx / sum;
-    uy[cell] = (1.0 - eps) * uy[cell] + eps * vy / sum;
+    ux[cell] = (1.0 - eps) * ux[cell] + eps * vx[k] / covered_fraction_[k];
+    uy[cell] = (1.0 - eps) * uy[cell] + eps * vy[k] / covered_fraction_[k];
   }
 }
 
@@ -314,25 +307,19 @@ void ImbCoupling::collide(const lbm::FluidSolver& fluid, std::span<const SolidBo
   const double* const gained_x = covered.gained_x();
   const double* const gained_y = covered.gained_y();
   // The bodies take the opposite of what the fluid gained (Newton's third
-  // law), shared by their fraction of the cell; summed per body in cover
+  // law), shared by their fraction of the cell; summed per body in its cells'
   // order, so the loads do not depend on the thread count (bit-reproducible
   // runs and checkpoint restarts with any number of threads).
   loads.assign(bodies.size(), BodyLoad{});
-  const std::size_t n = cells_.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const bool one_cover = cell_starts_[k + 1] - cell_starts_[k] == 1;
-    double covered_fraction = 0;
-    if (!one_cover)
-      for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) covered_fraction += covers_[c].fraction;
-    for (std::size_t c = cell_starts_[k]; c < cell_starts_[k + 1]; ++c) {
-      const Cover& cover = covers_[c];
-      if (cover.body == kStaticSolid) continue;  // the wall takes its load
-      const double share = one_cover ? 1.0 : cover.fraction / covered_fraction;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    BodyLoad& load = loads[b];
+    for (const Cover& c : geometry_[b].covers) {
+      const std::uint32_t k = slot(c);
+      const double share = cover_count_[c.cell] == 1 ? 1.0 : c.fraction / covered_fraction_[k];
       const double fx = -gained_x[k] * share, fy = -gained_y[k] * share;
-      BodyLoad& load = loads[cover.body];
       load.fx += fx;
       load.fy += fy;
-      load.torque += cover.rx * fy - cover.ry * fx;
+      load.torque += c.rx * fy - c.ry * fx;
     }
   }
 }

@@ -67,9 +67,9 @@ class ImbCoupling {
   // (exact circle-square areas, summed over bodies and the static solid,
   // clipped at 1). A body keeps its cell geometry from the previous call
   // while it has not moved; one that moved recomputes only the areas of its
-  // ring of cut cells (its interior cells are 1 exactly), and the merged
-  // cover map is rebuilt only where a body's set of cells (or the static
-  // solid) changed.
+  // ring of cut cells (its interior cells are 1 exactly). The list of covered
+  // cells changes only where a cell gains its first cover or loses its last,
+  // and is then edited in one linear pass: no sort over the bed's covers.
   void map(std::span<const SolidBody> bodies);
   // The same, and hands the fluid the covered cells with each one's solid
   // fraction and solid velocity (the fraction-weighted mean of the bodies'
@@ -99,51 +99,55 @@ class ImbCoupling {
 
  private:
   // One body's share of one cell; rx, ry from the body centre to the cell
-  // centre (minimum image across the periodic seam). body is kStaticSolid
-  // for a cell of the static solid.
-  static constexpr int kStaticSolid = -1;
+  // centre (minimum image across the periodic seam).
   struct Cover {
     std::uint32_t cell;
-    int body;
-    std::uint32_t index_in_body;  // position in its body's geometry
     double fraction;
     double rx, ry;
   };
-  // A body's covers as last mapped, row by row, and where they sit in covers_.
+  // A body's covers as last mapped, in increasing cell order: the order in
+  // which its loads are summed, whatever the other bodies do.
   struct BodyGeometry {
     bool mapped = false;
     double x = 0, y = 0, radius = 0;
     std::vector<Cover> covers;
-    std::vector<std::uint32_t> merged_at;
   };
+  static constexpr std::uint32_t kNoSlot = 0xffffffffu;
 
-  void trace_body(const SolidBody& body, int index, std::vector<Cover>& covers) const;
-  void merge_covers();
-  // Replaces the covers of the bodies flagged kCellsChanged in cells_changed_ by their fresh
-  // ones, leaving every other body's in place: the result merge_covers() would give.
-  void remerge_changed_bodies();
-  // cell_starts_, cells_, every body's merged_at and the fractions from covers_.
-  void index_merged_covers();
+  void trace_body(const SolidBody& body, std::vector<Cover>& covers) const;
+  // Every cell's cover count and the covered list from nothing (a new set of
+  // bodies, or a new static solid).
+  void rebuild_covered_cells();
+  // The covered list after the bodies flagged in cells_changed_ swapped
+  // their covers for fresh ones (the old ones in traced_).
+  void update_covered_cells();
+  // Each covered cell's fractions, summed over the static solid and then the
+  // bodies in index order (the same sums for any history of moves).
   void refresh_fractions();
+  // A cover's slot in cells_.
+  std::uint32_t slot(const Cover& cover) const { return slot_of_[cover.cell]; }
 
   int nx_, ny_;
   ImbParameters parameters_;
   lbm::BoundaryY boundary_;
   std::vector<BodyGeometry> geometry_;
-  std::vector<Cover> covers_;              // sorted by (cell, body)
-  std::vector<std::size_t> cell_starts_;   // covers_[cell_starts_[k] .. cell_starts_[k+1]) share cells_[k]
-  std::vector<std::uint32_t> cells_;       // the covered cells, increasing
-  std::vector<double> solid_fraction_;     // dense, clipped at 1
-  std::vector<Cover> static_covers_;       // set_static_solid(), merged by map()
-  bool static_changed_ = false;            // set_static_solid() since the last merge
-  // Scratch of merge_covers() and remerge_changed_bodies().
-  std::vector<Cover> unsorted_covers_, sorted_by_column_, fresh_covers_, remerged_;
-  std::vector<std::size_t> bucket_offsets_;
-  std::vector<std::vector<Cover>> traced_;  // scratch of map(): each body's fresh covers
-  std::vector<char> cells_changed_;        // scratch of map(): per body
+  std::vector<std::uint32_t> static_cells_;  // set_static_solid(), increasing
+  bool static_changed_ = false;              // set_static_solid() since the last map
+  // Dense over the lattice.
+  std::vector<std::uint16_t> cover_count_;   // covers in each cell: bodies and the static solid
+  std::vector<std::uint32_t> slot_of_;       // a covered cell's index in cells_, else kNoSlot
+  std::vector<double> solid_fraction_;       // clipped at 1
+  // Per covered cell (slot).
+  std::vector<std::uint32_t> cells_;         // the covered cells, increasing
+  std::vector<double> slot_fraction_;        // solid fraction, clipped at 1
+  std::vector<double> covered_fraction_;     // the covers' fractions summed, unclipped
+  std::size_t generation_ = 0;               // bumps whenever cells_ changes
+  // Scratch of map().
+  std::vector<std::vector<Cover>> traced_;   // each body's fresh covers, then its old ones
+  std::vector<char> cells_changed_;          // per body
+  std::vector<std::uint32_t> entering_, leaving_, edited_cells_;
   const lbm::FluidSolver* covered_by_ = nullptr;  // the fluid told about cells_
   std::size_t covered_generation_ = 0;
-  std::size_t generation_ = 0;             // bumps whenever cells_ changes
   // The bodies' velocities as the last map(bodies, fluid) handed them over.
   struct Motion {
     double vx, vy, omega;

@@ -9,14 +9,19 @@ void CoveredCells::assign(int nx, int ny, std::span<const std::uint32_t> cells) 
   cells_.assign(cells.begin(), cells.end());
   runs_.clear();
   row_first_run_.assign(static_cast<std::size_t>(ny) + 1, 0);
+  // Row by row without a division per cell: a dense bed re-lays its covered cells every step.
   int row = 0;
+  std::uint32_t row_begin = 0;
+  const std::uint32_t row_width = static_cast<std::uint32_t>(nx);
+  const std::uint32_t lattice_end = row_width * static_cast<std::uint32_t>(ny);
   for (std::size_t k = 0; k < cells_.size(); ++k) {
-    if (k > 0 && cells_[k] <= cells_[k - 1])
+    const std::uint32_t cell = cells_[k];
+    if (k > 0 && cell <= cells_[k - 1])
       throw std::invalid_argument("CoveredCells: cells must be strictly increasing");
-    const int y = static_cast<int>(cells_[k] / nx), x = static_cast<int>(cells_[k] % nx);
-    if (y >= ny) throw std::invalid_argument("CoveredCells: cell outside the lattice");
-    for (; row < y; ++row) row_first_run_[row + 1] = runs_.size();
-    const bool extends = !runs_.empty() && row_first_run_[y] < runs_.size() && runs_.back().x_end == x;
+    if (cell >= lattice_end) throw std::invalid_argument("CoveredCells: cell outside the lattice");
+    for (; cell >= row_begin + row_width; row_begin += row_width) row_first_run_[++row] = runs_.size();
+    const int x = static_cast<int>(cell - row_begin);
+    const bool extends = row_first_run_[row] < runs_.size() && runs_.back().x_end == x;
     if (extends) {
       ++runs_.back().x_end;
     } else {

@@ -128,12 +128,12 @@ TEST(ImbSolidFraction, IncrementalMappingEqualsAFreshMap) {
   }
 }
 
-TEST(ImbSolidFraction, RemergedBedGivesAFreshMapsLoadsBitForBit) {
+TEST(ImbSolidFraction, EditedBedGivesAFreshMapsLoadsBitForBit) {
   // A bed of touching disks (cells shared by two bodies) beside a static solid: each move
-  // takes some bodies across cell boundaries (their covers are re-merged into the kept ones),
-  // moves others within their cells and leaves the rest at rest. The loads, summed in the
-  // merged cover order, and the blended populations must be those of a fresh map's full merge
-  // bit for bit; so must the covered cells the fluid is handed.
+  // takes some bodies across cell boundaries (cells enter and leave the covered list, which is
+  // edited in place), moves others within their cells and leaves the rest at rest. The loads
+  // and the blended populations must be those of a fresh map bit for bit; so must the covered
+  // cells the fluid is handed.
   const int nx = 72, ny = 24;
   lbm::CollisionParameters p;
   p.tau0 = 0.7;
