@@ -134,7 +134,7 @@ class ImbCoupling {
   std::vector<std::uint32_t> static_cells_;  // set_static_solid(), increasing
   bool static_changed_ = false;              // set_static_solid() since the last map
   // Dense over the lattice.
-  std::vector<std::uint16_t> cover_count_;   // covers in each cell: bodies and the static solid
+  std::vector<std::uint32_t> cover_count_;   // covers in each cell: bodies and the static solid
   std::vector<std::uint32_t> slot_of_;       // a covered cell's index in cells_, else kNoSlot
   std::vector<double> solid_fraction_;       // clipped at 1
   // Per covered cell (slot).
