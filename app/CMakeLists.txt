@@ -11,6 +11,10 @@ else()
   list(REMOVE_ITEM PF_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/drawing_vtk.cpp)
   set(PF_APP_DRAWING pf_render_types)
 endif()
+# Unity builds (CMAKE_UNITY_BUILD: the asan and fuzz presets, the headless build) leave these
+# out: file-local names that another source of pf_app has too (study_command.cpp, bench_command.cpp).
+set_source_files_properties(validation_3d_study.cpp drawing_vtk.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(pf_app STATIC ${PF_APP_SOURCES})
 target_link_libraries(pf_app PUBLIC pf_engine ${PF_APP_DRAWING} yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt

@@ -14,3 +14,8 @@ set_source_files_properties(lbm/pipe_fluid_solver.cpp PROPERTIES COMPILE_OPTIONS
 # the LES path is the plain operator bit for bit): contraction left to the compiler had them
 # differ once the rows with covered cells became one span (issue 16).
 set_source_files_properties(lbm/fluid_solver.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# Unity builds (CMAKE_UNITY_BUILD: the asan and fuzz presets, the headless build) leave out the
+# sources whose file-local names clash with another source of the same target; CMake also leaves
+# out the two above, which have their own compile options.
+set_source_files_properties(sim/pipe_checkpoint.cpp dem/sphere_validation.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

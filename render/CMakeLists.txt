@@ -27,6 +27,9 @@ set_target_properties(pf_render_glx_shim PROPERTIES POSITION_INDEPENDENT_CODE ON
 
 file(GLOB PF_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM PF_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/glx_shim.cpp)
+# Unity builds (CMAKE_UNITY_BUILD, the asan preset) leave this one out: it registers the same VTK
+# factories (VTK_MODULE_INIT, file-local objects) as frame_renderer.cpp.
+set_source_files_properties(line_chart.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_library(pf_render STATIC ${PF_RENDER_SOURCES})
 target_include_directories(pf_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_options(pf_render PRIVATE -Wall -Wextra -Wpedantic

@@ -45,7 +45,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 run_asan() {
-  stamp "configuring build-asan/ (preset asan: -fsanitize=address,undefined, -O1 -g1 for engine/, -O0 outside it)"
+  stamp "configuring build-asan/ (preset asan: -fsanitize=address,undefined, -O1 -g1 for engine/, -O0 outside it, unity build)"
   cmake --preset asan >/dev/null
   # Only the quick test executables (and what they depend on: pipeflow, the SIGINT helper);
   # the *_slow and *_long suites are not built, and ctest -L quick does not ask for them. Nor
@@ -66,8 +66,10 @@ run_headless() {
   stamp "configuring build-headless/ (PIPEFLOW_WITH_RENDER=OFF)"
   # -O0: this build proves that the project compiles and runs without the renderer; its speed
   # does not matter, and -O3 -march=native took three minutes of CI here.
+  # A unity build (as in build-asan/): at -O0 most of the time went into parsing the same headers
+  # (CLI11, yaml-cpp, fmt, nlohmann/json, Eigen) once per source.
   cmake -S . -B build-headless -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O0 -DNDEBUG" \
-    -DPIPEFLOW_WERROR=ON -DPIPEFLOW_WITH_RENDER=OFF -DPIPEFLOW_BUILD_TESTS=OFF \
+    -DCMAKE_UNITY_BUILD=ON -DPIPEFLOW_WERROR=ON -DPIPEFLOW_WITH_RENDER=OFF -DPIPEFLOW_BUILD_TESTS=OFF \
     -DPIPEFLOW_BUILD_BENCH=OFF >/dev/null
   stamp "building the headless pipeflow"
   cmake --build build-headless -j"$jobs" --target pipeflow

@@ -44,6 +44,19 @@ endfunction()
 # Compiled like the 3D kernel, without floating-point contraction (engine/CMakeLists.txt):
 # it compares the kernel with the operator evaluated here, bit for bit.
 set_source_files_properties(engine/lbm/pipe_les_pass_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# Unity builds (CMAKE_UNITY_BUILD: the asan preset) leave these out: file-local helpers with the
+# names of another test file's or of a shared test header's.
+# (A file that a unity build breaks goes here; it is then compiled on its own.)
+set_source_files_properties(
+  app/scene_roundtrip_test.cpp
+  engine/dem/sphere_energy_test.cpp engine/dem/sphere_restitution_test.cpp
+  engine/imb/sphere_coupling_test.cpp
+  engine/lbm/pipe_float32_storage_test.cpp engine/lbm/streaming_scheme_test.cpp
+  engine/lbm/stability_float32_long_test.cpp
+  engine/sim/pipe_aa_streaming_test.cpp engine/sim/pipe_checkpoint_test.cpp
+  engine/sim/pipe_decomposition_test.cpp engine/sim/pipe_spheres_test.cpp
+  engine/sim/streaming_scheme_coupled_test.cpp engine/sim/settling_wan_turek_slow_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 pf_test_suite(test_engine_core engine/core pf_engine)
 pf_test_suite(test_engine_lbm engine/lbm pf_engine)
 pf_test_suite(test_engine_dem engine/dem pf_engine)
