@@ -53,9 +53,10 @@ ImbCoupling::ImbCoupling(int nx, int ny, const ImbParameters& parameters, lbm::B
       solid_fraction_(static_cast<std::size_t>(nx) * ny, 0.0) {}
 
 void ImbCoupling::set_static_solid(std::span<const std::uint32_t> cells) {
-  static_cells_.assign(cells.begin(), cells.end());
-  for (const std::uint32_t cell : static_cells_)
+  // Checked first: a refused list leaves the previous static solid as it was.
+  for (const std::uint32_t cell : cells)
     if (cell >= solid_fraction_.size()) throw std::out_of_range("static solid cell off the lattice");
+  static_cells_.assign(cells.begin(), cells.end());
   sort_unique(static_cells_);
   static_changed_ = true;
 }
