@@ -212,16 +212,15 @@ void ImbCoupling::update_covered_cells() {
 }
 
 void ImbCoupling::refresh_fractions() {
-  slot_fraction_.assign(cells_.size(), 0.0);
+  for (const std::uint32_t cell : cells_) solid_fraction_[cell] = 0.0;
   covered_fraction_.assign(cells_.size(), 0.0);
-  const auto add = [this](std::uint32_t k, double fraction) {
-    slot_fraction_[k] = std::min(1.0, slot_fraction_[k] + fraction);
-    covered_fraction_[k] += fraction;
+  const auto add = [this](std::uint32_t cell, double fraction) {
+    solid_fraction_[cell] = std::min(1.0, solid_fraction_[cell] + fraction);
+    covered_fraction_[slot_of_[cell]] += fraction;
   };
-  for (const std::uint32_t cell : static_cells_) add(slot_of_[cell], 1.0);
+  for (const std::uint32_t cell : static_cells_) add(cell, 1.0);
   for (const BodyGeometry& g : geometry_)
-    for (const Cover& c : g.covers) add(slot(c), c.fraction);
-  for (std::size_t k = 0; k < cells_.size(); ++k) solid_fraction_[cells_[k]] = slot_fraction_[k];
+    for (const Cover& c : g.covers) add(c.cell, c.fraction);
 }
 
 void ImbCoupling::map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid) {
@@ -234,7 +233,8 @@ void ImbCoupling::map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid
   lbm::CoveredCells& covered = fluid.covered();
   covered.set_weighting(parameters_.weighting);
   const std::size_t n = cells_.size();
-  std::copy(slot_fraction_.begin(), slot_fraction_.end(), covered.solid_fraction());
+  double* const fraction = covered.solid_fraction();
+  for (std::size_t k = 0; k < n; ++k) fraction[k] = solid_fraction_[cells_[k]];
   // Per cell, the solid velocity is the fraction-weighted mean over the bodies
   // in it (one body for all but a few cells, whose velocity is the cell's);
   // the static solid is at rest.

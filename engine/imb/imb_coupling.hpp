@@ -139,7 +139,6 @@ class ImbCoupling {
   std::vector<double> solid_fraction_;       // clipped at 1
   // Per covered cell (slot).
   std::vector<std::uint32_t> cells_;         // the covered cells, increasing
-  std::vector<double> slot_fraction_;        // solid fraction, clipped at 1
   std::vector<double> covered_fraction_;     // the covers' fractions summed, unclipped
   std::size_t generation_ = 0;               // bumps whenever cells_ changes
   // Scratch of map().
