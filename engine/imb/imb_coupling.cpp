@@ -122,10 +122,8 @@ void ImbCoupling::map(std::span<const SolidBody> bodies) {
   traced_.resize(n);
   cells_changed_.assign(n, kUnmoved);
   // Each moved body is traced on its own (the ring's areas are the cost), in
-  // parallel for large sets: the same result for any thread count. (Tracing
-  // the validation's five beads in parallel on two threads made the mapping
-  // about 25% slower, 2026-12-17.)
-#pragma omp parallel for schedule(dynamic) if (n > 32)
+  // parallel for large sets: the same result for any thread count.
+#pragma omp parallel for schedule(dynamic) if (traces_in_parallel(n))
   for (std::size_t b = 0; b < n; ++b) {
     BodyGeometry& g = geometry_[b];
     const SolidBody& body = bodies[b];

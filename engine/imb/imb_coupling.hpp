@@ -76,6 +76,9 @@ class ImbCoupling {
   // surface velocities there), for its next stream_collide(). Call it
   // whenever a body moved or changed its velocity.
   void map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid);
+  // Whether map() traces this many moved bodies on the threads of its own
+  // parallel loop (a few bodies are traced faster by one thread).
+  static bool traces_in_parallel(std::size_t bodies) { return bodies > kParallelTraceBodies; }
 
   // After FluidSolver::stream_collide(), which collided the covered cells
   // with the Noble-Torczynski solid term (lbm::CoveredCells,
@@ -98,6 +101,10 @@ class ImbCoupling {
   const ImbParameters& parameters() const { return parameters_; }
 
  private:
+  // Measured 2026-12-17: tracing the validation's five beads on two threads
+  // made the mapping about 25% slower than on one.
+  static constexpr std::size_t kParallelTraceBodies = 32;
+
   // One body's share of one cell; rx, ry from the body centre to the cell
   // centre (minimum image across the periodic seam).
   struct Cover {

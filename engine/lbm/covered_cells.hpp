@@ -47,6 +47,11 @@ class CoveredCells {
   std::span<const Run> row_runs(int y) const {
     return {runs_.data() + row_first_run_[y], runs_.data() + row_first_run_[y + 1]};
   }
+  // The covered cells of rows 0 .. y - 1 (y in [0, ny]).
+  std::size_t cells_below_row(int y) const {
+    const std::size_t run = row_first_run_[y];
+    return run < runs_.size() ? runs_[run].first_slot : cells_.size();
+  }
 
   // Inputs, per slot: the solid fraction eps in [0, 1] and the solid's
   // velocity u_s there (lattice units). A cell of eps = 0 collides exactly

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <omp.h>
+
 #include "engine/lbm/les_pass.hpp"
 #include "engine/lbm/streaming.hpp"
 
@@ -300,6 +302,41 @@ void collide_columns(const RowSources<Real>& rs, int x_begin, int x_end, const K
   }
 }
 
+// A covered cell costs the kernel about this many free cells' time (its solid
+// term, and the free columns its widened span takes in): measured on the
+// validation scene, where the covered cells' extra time on one thread is
+// about twice that of as many free cells, 2026-12-17.
+inline constexpr std::size_t kCoveredCellCost = 3;
+
+struct RowBlock {
+  int first, end;
+};
+
+// Thread `thread` of `threads`: consecutive rows of about equal cost, a free
+// cell costing 1 and a covered one kCoveredCellCost, so that the beads along
+// the bottom wall do not load one thread alone. Any split gives the same
+// results: each row's totals are its own.
+RowBlock balanced_row_block(const CoveredCells& covered, int nx, int ny, int thread, int threads) {
+  const auto cost_below = [&](int y) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx) +
+           (kCoveredCellCost - 1) * covered.cells_below_row(y);
+  };
+  const std::size_t total = cost_below(ny);
+  // The first row whose cost below reaches the thread's share of the total.
+  const auto boundary = [&](int t) {
+    int lo = 0, hi = ny;
+    while (lo < hi) {
+      const int mid = lo + (hi - lo) / 2;
+      if (cost_below(mid) * static_cast<std::size_t>(threads) < total * static_cast<std::size_t>(t))
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    return lo;
+  };
+  return {boundary(thread), boundary(thread + 1)};
+}
+
 // Runs of covered cells closer than this many columns share one covered
 // span: each span boundary costs the vectorised loop a prologue and an
 // epilogue, and a dense bed has about 40 short runs per row.
@@ -385,15 +422,18 @@ template <class Real, CollisionOperator kOp, bool kLes, bool kForce>
 FluidStepTotals stream_collide_kernel(const LatticePass<Real>& pass, const KernelInputs& k,
                                       CoveredCells& covered,
                                       std::vector<FluidStepTotals>& rows) {
-  const int ny = pass.in->ny();
+  const int nx = pass.in->nx(), ny = pass.in->ny();
   rows.resize(ny);
-#pragma omp parallel for schedule(static)
-  for (int y = 0; y < ny; ++y) {
-    const std::span<const double> wall =
-        y == 0 ? k.wall_ax_bottom : (y == ny - 1 ? k.wall_ax_top : std::span<const double>{});
-    rows[y] = wall.empty()
-                  ? stream_collide_row<Real, kOp, kLes, kForce, false>(pass, k, covered, y, nullptr)
-                  : stream_collide_row<Real, kOp, kLes, kForce, true>(pass, k, covered, y, wall.data());
+#pragma omp parallel
+  {
+    const RowBlock block = balanced_row_block(covered, nx, ny, omp_get_thread_num(), omp_get_num_threads());
+    for (int y = block.first; y < block.end; ++y) {
+      const std::span<const double> wall =
+          y == 0 ? k.wall_ax_bottom : (y == ny - 1 ? k.wall_ax_top : std::span<const double>{});
+      rows[y] = wall.empty()
+                    ? stream_collide_row<Real, kOp, kLes, kForce, false>(pass, k, covered, y, nullptr)
+                    : stream_collide_row<Real, kOp, kLes, kForce, true>(pass, k, covered, y, wall.data());
+    }
   }
   FluidStepTotals total;
   for (const FluidStepTotals& r : rows) {

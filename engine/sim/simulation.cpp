@@ -7,6 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <omp.h>
+
+#include "engine/core/side_by_side.hpp"
 #include "engine/dem/dem_validation.hpp"
 #include "engine/dem/placement.hpp"
 #include "engine/diag/bed_structure.hpp"
@@ -289,7 +292,7 @@ void Simulation::restore_state(SimulationState state) {
     dem_ = std::move(restored);
     loads_ = std::move(state.particles.loads);
     dem_substeps_ = state.particles.dem_substeps;
-    map_particles();  // the cover map observers read between steps; step() redoes it
+    map_particles();  // between steps the map is that of the current bodies
   }
 }
 
@@ -322,7 +325,6 @@ void Simulation::advance_particles() {
 
 void Simulation::step() {
   drive_fluid();
-  if (dem_) map_particles();
   lbm::FluidStepTotals totals;
   {
     ScopedPhase timed(timers_, Phase::kFluid);
@@ -335,16 +337,27 @@ void Simulation::step() {
   fluid_.finish_step();
   check_fluid(totals);
   last_bulk_velocity_ = totals.momentum_x / totals.mass;
-  if (wall_model_) {
+  // The wall model reads the fluid's two wall rows and sets its wall stress and row relaxation;
+  // the particles' chain reads the loads and hands the fluid its next covered cells: they share
+  // nothing, and on two threads run at once. The chain ends with the map of the moved bodies for
+  // the next step, so that between steps the map is that of the bodies observers see.
+  const auto wall = [this] {
+    if (!wall_model_) return;
     ScopedPhase timed(timers_, Phase::kFluid);
     update_wall_model();
     apply_wall_stress();
-  }
-  if (dem_) {
+  };
+  const auto particles = [this] {
+    if (!dem_) return;
     advance_particles();
     check_particles();
     saltation_.update(dem_->disks(), time_s() + units_.dt_s());
-  }
+    map_particles();
+  };
+  // A bed traced on the map's own threads keeps them (the chain would run it on one).
+  const bool concurrent = wall_model_ && dem_ && omp_get_max_threads() > 1 &&
+                          !imb::ImbCoupling::traces_in_parallel(bodies_.size());
+  run_side_by_side(concurrent, wall, particles);
   ++step_count_;
 }
 

@@ -1,11 +1,14 @@
 // A coupled run is bit-identical for any OpenMP thread count: the fluid
-// kernel (with the covered cells' solid term) runs its rows in parallel and
-// reduces its totals per row in order, the mapping merges in (cell, body)
-// order, and the IMB sums each body's load over its covers in that order.
-// About 700 covered cells, spread over the rows of both threads; LES on, so
-// the solid term's tau* differs from cell to cell; one disk across the
-// periodic seam. (Six disks: the mapping traces bodies in parallel only
-// from 33 on, which the dense-bed runs exercise.)
+// kernel (with the covered cells' solid term) runs blocks of rows in parallel
+// and reduces its totals per row in order, the mapping sums the fractions per
+// cell over the bodies in index order, and the IMB sums each body's load over
+// its covers in cell order. About 700 covered cells, spread over the rows of
+// both threads; LES on, so the solid term's tau* differs from cell to cell;
+// one disk across the periodic seam. (Six disks: the mapping traces bodies in
+// parallel only from 33 on, which the dense-bed runs exercise.) With the wall
+// model the step runs the wall stress beside the particles' DEM and mapping
+// on two threads, and the row blocks weigh covered cells more: beads along
+// the bottom wall move the blocks' boundaries.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -21,8 +24,7 @@ struct RunResult {
   std::vector<imb::BodyLoad> loads;
 };
 
-RunResult run_with_threads(int threads) {
-  omp_set_num_threads(threads);
+SimulationConfig six_disks() {
   SimulationConfig c = testing::viscous_box(160, 60, lbm::BoundaryY::kWalls);
   c.fluid.smagorinsky_constant = 0.14;
   testing::uniform_stream(c, 0.5);
@@ -30,23 +32,50 @@ RunResult run_with_threads(int threads) {
   c.particles.disks = {{0.020, 0.015, 0.012, 0.1, 0.02}, {0.045, 0.030, 0.012, -0.1, 0.0},
                        {0.070, 0.020, 0.012, 0.0, -0.05}, {0.095, 0.040, 0.012, 0.05, 0.0},
                        {0.120, 0.015, 0.012, 0.0, 0.1},   {0.158, 0.035, 0.012, 0.2, 0.0}};
+  return c;
+}
+
+// Beads on and just above the bottom wall, under the near-wall model.
+SimulationConfig bed_row_under_wall_model() {
+  SimulationConfig c = six_disks();
+  c.fluid.wall_model = lbm::WallModel::kMixingLength;
+  for (std::size_t k = 0; k < c.particles.disks.size(); ++k) c.particles.disks[k].y_m = 0.0065 + 0.002 * (k % 2);
+  return c;
+}
+
+RunResult run_with_threads(const SimulationConfig& c, int threads) {
+  omp_set_num_threads(threads);
   Simulation sim(c);
   for (int s = 0; s < 200; ++s) sim.step();
   return {sim.fluid().post_collision_populations(), sim.last_loads()};
 }
 
+void expect_identical(const RunResult& one, const RunResult& other) {
+  EXPECT_EQ(one.populations, other.populations);
+  ASSERT_EQ(one.loads.size(), other.loads.size());
+  for (std::size_t b = 0; b < one.loads.size(); ++b) {
+    EXPECT_EQ(one.loads[b].fx, other.loads[b].fx) << "body " << b;
+    EXPECT_EQ(one.loads[b].fy, other.loads[b].fy) << "body " << b;
+    EXPECT_EQ(one.loads[b].torque, other.loads[b].torque) << "body " << b;
+  }
+}
+
 TEST(ThreadCountIndependence, CoupledRunIsBitIdenticalOnOneAndTwoThreads) {
   const int available = omp_get_max_threads();
-  const RunResult one = run_with_threads(1);
-  const RunResult two = run_with_threads(2);
+  const RunResult one = run_with_threads(six_disks(), 1);
+  const RunResult two = run_with_threads(six_disks(), 2);
   omp_set_num_threads(available);
-  EXPECT_EQ(one.populations, two.populations);
-  ASSERT_EQ(one.loads.size(), two.loads.size());
-  for (std::size_t b = 0; b < one.loads.size(); ++b) {
-    EXPECT_EQ(one.loads[b].fx, two.loads[b].fx) << "body " << b;
-    EXPECT_EQ(one.loads[b].fy, two.loads[b].fy) << "body " << b;
-    EXPECT_EQ(one.loads[b].torque, two.loads[b].torque) << "body " << b;
-  }
+  expect_identical(one, two);
+}
+
+TEST(ThreadCountIndependence, BedRowUnderTheWallModelIsBitIdenticalOnOneTwoAndThreeThreads) {
+  const int available = omp_get_max_threads();
+  const RunResult one = run_with_threads(bed_row_under_wall_model(), 1);
+  const RunResult two = run_with_threads(bed_row_under_wall_model(), 2);
+  const RunResult three = run_with_threads(bed_row_under_wall_model(), 3);
+  omp_set_num_threads(available);
+  expect_identical(one, two);
+  expect_identical(one, three);
 }
 
 }  // namespace
