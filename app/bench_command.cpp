@@ -116,8 +116,9 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
   teaching.output.render = render::teaching_preset(scene.output.render);
   const std::optional<FrameCost> teaching_cost = measure_frame_cost(simulation, teaching, 20);
   const double step_s = seconds / request.coupled_steps;
-  // Frames per simulated second at the scene's output interval.
-  const double frames_per_sim_s = 1.0 / scene.output.interval_s;
+  // Frames per simulated second at the scene's frame interval (its output interval unless
+  // output.frame_interval_s renders less often). The JSON key keeps its name for its readers.
+  const double frames_per_sim_s = 1.0 / scene.output.frame_interval_s;
   const double steps_per_sim_s = 1.0 / scene.simulation.lattice.dt_s;
   const perf::Throughput limit =
       perf::measure_stream_limit(simulation.nx(), simulation.ny(), request.min_seconds);
@@ -407,16 +408,16 @@ int bench_command(const BenchRequest& request) {
         }
         fmt::print(
             "  frame {}x{}: render {:.1f} ms + PNG {:.1f} ms + encode {:.1f} ms = {:.1f} ms; "
-            "at the scene's output interval rendering adds {:.0f}% to the run\n",
+            "at the scene's frame interval rendering adds {:.0f}% to the run\n",
             c["frame_width"].get<int>(), c["frame_height"].get<int>(), c["render_ms"].get<double>(),
             c["png_ms"].get<double>(), c["encode_ms"].get<double>(), c["frame_ms"].get<double>(),
             100 * c["render_overhead_at_output_interval"].get<double>());
         if (c.contains("teaching_frame_ms"))
-          fmt::print("  teaching preset frame {}x{}: {:.1f} ms; it adds {:.1f}% to the run's wall "
-                     "time at the scene's output interval\n",
-                     c["frame_width"].get<int>(), c["teaching_frame_height"].get<int>(),
-                     c["teaching_frame_ms"].get<double>(),
-                     100 * c["teaching_added_to_run"].get<double>());
+          fmt::print(
+              "  teaching preset frame {}x{}: {:.1f} ms; it adds {:.1f}% to the run's wall "
+              "time at the scene's frame interval\n",
+              c["frame_width"].get<int>(), c["teaching_frame_height"].get<int>(),
+              c["teaching_frame_ms"].get<double>(), 100 * c["teaching_added_to_run"].get<double>());
       }
     } catch (const SceneError& e) {
       fmt::print(stderr, "error: {}\n", e.what());

@@ -24,7 +24,7 @@ namespace pf::app {
 // False in a build without the renderer: nothing is drawn, and commands say so.
 bool drawing_available();
 
-// Receives one frame per output interval (the Catalyst-like observer of the time loop).
+// Receives one frame per frame interval (the Catalyst-like observer of the time loop).
 class FilmRecorder {
  public:
   virtual ~FilmRecorder() = default;
@@ -41,7 +41,7 @@ std::unique_ptr<FilmRecorder> make_film_recorder(const std::string& out_dir,
                                                  const OutputSettings& output,
                                                  const render::RecorderOutputs& files);
 
-// Receives the whole 3D fluid of a pipe3d run each output interval: DIR/vtk/<scene>_volume_*.vti
+// Receives the whole 3D fluid of a pipe3d run each frame interval: DIR/vtk/<scene>_volume_*.vti
 // and <scene>_volume.pvd for ParaView. Null in a build without the renderer.
 class VolumeRecorder {
  public:

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -22,6 +23,22 @@ Scene scene_of_run(const std::string& run_dir) {
   return load_scene((fs::path(run_dir) / kSceneEchoFile).string());
 }
 
+// Film frame k stacks frame k of every run, which shows one moment only when the runs render at
+// one cadence. Empty when they do; else the error, naming the first run that differs.
+std::string mixed_frame_cadence(const std::vector<std::string>& inputs,
+                                const std::vector<double>& frame_intervals_s) {
+  constexpr double kSameInterval = 1e-9;  // relative: the same number written twice
+  for (std::size_t k = 1; k < inputs.size(); ++k)
+    if (std::abs(frame_intervals_s[k] - frame_intervals_s[0]) >
+        kSameInterval * frame_intervals_s[0])
+      return fmt::format(
+          "film: {} renders a frame every {} s and {} every {} s, so the film's "
+          "frames would put different times side by side: expected one "
+          "output.frame_interval_s for every run",
+          inputs[0], frame_intervals_s[0], inputs[k], frame_intervals_s[k]);
+  return "";
+}
+
 }  // namespace
 
 std::string default_film_label(const std::string& run_dir) {
@@ -34,6 +51,14 @@ int write_run_film(const std::vector<std::string>& run_dirs, const std::vector<s
   const std::string mp4 = (fs::path(out_dir) / "film.mp4").string();
   const std::string png = (fs::path(out_dir) / "film.png").string();
   try {
+    std::vector<double> frame_intervals_s;
+    for (const std::string& dir : run_dirs)
+      frame_intervals_s.push_back(scene_of_run(dir).output.frame_interval_s);
+    if (const std::string mixed = mixed_frame_cadence(run_dirs, frame_intervals_s);
+        !mixed.empty()) {
+      fmt::print(stderr, "error: {}\n", mixed);
+      return kExitBadInput;
+    }
     const render::VideoOptions video = scene_of_run(run_dirs.front()).output.video_options;
     const std::optional<long> frames = write_comparison_film(
         run_dirs, labels, mp4, png, png_frames ? (fs::path(out_dir) / "film_frames").string() : "", video);
@@ -68,16 +93,20 @@ int film_command(const FilmRequest& request) {
   std::vector<std::string> run_dirs;
   std::vector<RunRequest> runs;
   std::set<std::string> used;
+  std::vector<double> frame_intervals_s;  // each input's, checked before anything runs
   try {
     std::vector<SceneOverride> overrides;
     for (const std::string& s : request.overrides) overrides.push_back(parse_override(s));
     for (const std::string& input : request.inputs) {
       if (fs::is_directory(input)) {
-        scene_of_run(input);  // a folder that is no run is refused before anything runs
+        // A folder that is no run is refused before anything runs.
+        frame_intervals_s.push_back(scene_of_run(input).output.frame_interval_s);
         run_dirs.push_back(input);
         continue;
       }
-      const std::string name = load_scene(input, overrides).name;
+      const Scene scene = load_scene(input, overrides);
+      frame_intervals_s.push_back(scene.output.frame_interval_s);
+      const std::string name = scene.name;
       std::string folder = name;
       for (int k = 2; used.count(folder); ++k) folder = fmt::format("{}_{}", name, k);
       used.insert(folder);
@@ -92,6 +121,11 @@ int film_command(const FilmRequest& request) {
     }
   } catch (const SceneError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  }
+  if (const std::string mixed = mixed_frame_cadence(request.inputs, frame_intervals_s);
+      !mixed.empty()) {
+    fmt::print(stderr, "error: {}\n", mixed);
     return kExitBadInput;
   }
   std::error_code ec;

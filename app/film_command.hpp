@@ -22,8 +22,9 @@ struct FilmRequest {
 int film_command(const FilmRequest& request);
 
 // The comparison film of finished runs: out_dir/film.mp4 and out_dir/film.png (its middle
-// frame), with the first run's fps and bit rate; with png_frames, out_dir/film_frames/ too. Returns
-// an exit code (also `sweep --film`).
+// frame), with the first run's fps and bit rate; with png_frames, out_dir/film_frames/ too. Runs
+// of different output.frame_interval_s are refused (exit 2). Returns an exit code (also `sweep
+// --film`).
 int write_run_film(const std::vector<std::string>& run_dirs, const std::vector<std::string>& labels,
                    const std::string& out_dir, bool png_frames, bool quiet);
 

@@ -1,4 +1,4 @@
-// FrameAdapter: hands the renderer a SI view of the engine state each output
+// FrameAdapter: hands the renderer a SI view of the engine state each frame
 // interval (the Catalyst-adaptor role: the engine never sees the renderer).
 #pragma once
 

@@ -14,6 +14,7 @@
 #include "app/frame_adapter.hpp"
 #include "app/mpi_session.hpp"
 #include "app/mpi_slab_communicator.hpp"
+#include "app/output_cadence.hpp"
 #include "app/progress_reporter.hpp"
 #include "app/run_recorders.hpp"
 #include "app/run_resume.hpp"
@@ -71,7 +72,7 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
   install_stop_handlers();
   const double dt = scene.simulation.lattice.dt_s;
   const long total_steps = std::lround(scene.run.duration_s / dt);
-  const long output_every = std::max(1L, std::lround(scene.output.interval_s / dt));
+  const OutputCadence cadence = output_cadence(scene.output, dt);
   const long checkpoint_every =
       checkpoint_every_s > 0 ? std::max(1L, std::lround(checkpoint_every_s / dt)) : 0;
   const lbm::PipeFluidSolver& fluid = simulation->fluid();
@@ -117,18 +118,20 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
     }
     if (first && pictures) film = make_film_recorder(out_dir, scene.name, o, files);
     if (first && o.vtk) volume = make_volume_recorder(out_dir, scene.name);
-    // Collective: the sample and the gathered fields on every rank, the files on rank 0.
-    const auto record = [&] {
+    // Collective: the sample and, on a frame step, the gathered fields on every rank (every rank
+    // is at the same step, so all gather or none), the files on rank 0.
+    const auto record = [&](bool with_frame) {
       simulation->sample_particles();
       last = simulation->sample();
-      const lbm::PipeMacroscopic* whole = pictures ? &simulation->whole_macroscopic() : nullptr;
+      const bool draw = pictures && with_frame;
+      const lbm::PipeMacroscopic* whole = draw ? &simulation->whole_macroscopic() : nullptr;
       std::string failure;
       if (first) {
         try {
           flow->record(last);
           if (particles) particles->record(*simulation);
-          if (film) film->record(adapter.frame(*simulation, *whole));
-          if (volume) volume->record(adapter.volume(*simulation, *whole));
+          if (film && draw) film->record(adapter.frame(*simulation, *whole));
+          if (volume && draw) volume->record(adapter.volume(*simulation, *whole));
         } catch (const std::exception& e) {
           failure = e.what();
           if (failure.empty()) failure = "writing the outputs failed";
@@ -150,11 +153,11 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
       sim::write_pipe_checkpoint(checkpoint_path, *simulation, meta);
     };
     ProgressReporter progress(total_steps, scene.run.duration_s, cells, quiet);
-    if (!request.resume) record();
+    if (!request.resume) record(true);
     while (simulation->step_count() < total_steps) {
       simulation->step();
       const long step = simulation->step_count();
-      if (step % output_every == 0) record();
+      if (cadence.is_sample_step(step)) record(cadence.is_frame_step(step));
       if (checkpoint_every > 0 && step % checkpoint_every == 0 && step < total_steps) checkpoint();
       progress.update(step, simulation->time_s());
       // Every rank stops at the same step, or the others would wait for it forever.

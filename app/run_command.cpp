@@ -18,6 +18,7 @@
 #include "app/drawing.hpp"
 #include "app/frame_adapter.hpp"
 #include "app/mpi_session.hpp"
+#include "app/output_cadence.hpp"
 #include "app/pipe_run.hpp"
 #include "app/progress_reporter.hpp"
 #include "app/run_recorders.hpp"
@@ -36,7 +37,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Everything a run writes each output interval, in the order of docs/method.md section 6.
+// Everything a run writes each output interval, in the order of docs/method.md section 6: the CSV
+// samples every time, a frame (PNG, MP4, VTK) when the step is also on the frame cadence.
 class RunOutputs {
  public:
   RunOutputs(const Scene& scene, const std::string& out_dir, const OutputMarks* resumed)
@@ -57,13 +59,13 @@ class RunOutputs {
     }
   }
 
-  void record(sim::Simulation& simulation) {
+  void record(sim::Simulation& simulation, bool with_frame) {
     simulation.sample_particles();
     const sim::FlowSample flow = simulation.sample();
     flow_.record(flow);
     particles_.record(simulation);
     if (bed_) bed_->record(simulation, flow);
-    if (recorder_) recorder_->record(adapter_.frame(simulation));
+    if (recorder_ && with_frame) recorder_->record(adapter_.frame(simulation));
   }
 
   void finish() {
@@ -180,7 +182,7 @@ int run_command(const RunRequest& request) {
 
   const double dt = scene.simulation.lattice.dt_s;
   const long total_steps = std::lround(scene.run.duration_s / dt);
-  const long output_every = std::max(1L, std::lround(scene.output.interval_s / dt));
+  const OutputCadence cadence = output_cadence(scene.output, dt);
   const long checkpoint_every = checkpoint_every_s > 0 ? std::max(1L, std::lround(checkpoint_every_s / dt)) : 0;
   const long cells = static_cast<long>(simulation->nx()) * simulation->ny();
   if (!request.quiet)
@@ -213,11 +215,11 @@ int run_command(const RunRequest& request) {
   try {
     outputs = std::make_unique<RunOutputs>(scene, out_dir, request.resume ? &resumed : nullptr);
     ProgressReporter progress(total_steps, scene.run.duration_s, cells, request.quiet);
-    if (!request.resume) outputs->record(*simulation);
+    if (!request.resume) outputs->record(*simulation, true);
     while (simulation->step_count() < total_steps) {
       simulation->step();
       const long step = simulation->step_count();
-      if (step % output_every == 0) outputs->record(*simulation);
+      if (cadence.is_sample_step(step)) outputs->record(*simulation, cadence.is_frame_step(step));
       if (checkpoint_every > 0 && step % checkpoint_every == 0 && step < total_steps) checkpoint();
       progress.update(step, simulation->time_s());
       if (const int signal = stop_requested()) {

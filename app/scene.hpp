@@ -14,7 +14,10 @@ struct RunSettings {
 };
 
 struct OutputSettings {
-  double interval_s = 0.02;  // diagnostics rows and frames, simulated seconds (50 per second)
+  double interval_s = 0.02;  // CSV rows (flow.csv, particles.csv, ...), simulated seconds
+  // Frames (PNG, MP4, VTK data), simulated seconds: a whole multiple of interval_s, which the
+  // loader gives it when the scene leaves it out (a frame at every sample).
+  double frame_interval_s = 0.02;
   bool png_frames = true;    // DIR/frames/frame_000123.png
   bool video = true;         // DIR/<scene>.mp4
   bool vtk = false;          // DIR/vtk/*.vti, *.vtp, <scene>.pvd for ParaView

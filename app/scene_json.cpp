@@ -120,6 +120,7 @@ nlohmann::json scene_to_json(const Scene& s) {
   j["run"] = {{"duration_s", s.run.duration_s}, {"threads", s.run.threads}};
   const OutputSettings& o = s.output;
   j["output"] = {{"interval_s", o.interval_s},
+                 {"frame_interval_s", o.frame_interval_s},
                  {"png_frames", o.png_frames},
                  {"video", o.video},
                  {"vtk", o.vtk},

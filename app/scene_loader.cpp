@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/output_cadence.hpp"
 #include "app/system_memory.hpp"
 #include "app/yaml_reader.hpp"
 #include "engine/lbm/initial_profile.hpp"
@@ -249,7 +250,18 @@ void read_teaching_overlays(MapReader& r, render::RenderOptions& v) {
 }
 
 void read_output(MapReader r, OutputSettings& o, sim::Geometry geometry) {
+  const std::size_t problems_before = r.problems().problems().size();
   o.interval_s = r.number("interval_s", o.interval_s, positive("s"));
+  // Left out: a frame at every sample, as before the key existed.
+  o.frame_interval_s = r.number("frame_interval_s", o.interval_s, positive("s"));
+  // Only two readable intervals are compared: a bad one is reported once, by itself.
+  if (r.problems().problems().size() == problems_before &&
+      !is_whole_multiple(o.frame_interval_s, o.interval_s))
+    r.problem(
+        "frame_interval_s",
+        fmt::format("expected a whole multiple (1, 2, 3, ... times) of output.interval_s = {} "
+                    "s, so that every frame falls on a sample; got {} s ({:.6g} times it)",
+                    o.interval_s, o.frame_interval_s, o.frame_interval_s / o.interval_s));
   o.png_frames = r.boolean("png_frames", o.png_frames);
   o.video = r.boolean("video", o.video);
   o.vtk = r.boolean("vtk", o.vtk);

@@ -13,6 +13,8 @@
 #include "app/case_runner.hpp"
 #include "app/csv_table.hpp"
 #include "app/json_file.hpp"
+#include "app/output_cadence.hpp"
+#include "app/study_panels.hpp"
 
 namespace pf::app {
 
@@ -44,9 +46,15 @@ std::vector<std::string> StudyCases::overrides(const CaseKey& k) const {
     for (const char* q : {"lattice.dx_m=0.002", "lattice.dt_s=2.0e-5", "lattice.thickness_m=0.001",
                           "run.duration_s=0.25", "output.interval_s=0.01"})
       o.push_back(q);
+    // A frame at every sample: the quick panel times (0.05 s apart) are off a coarser grid.
+    if (!own_scene) o.push_back("output.frame_interval_s=0.01");
   } else {
     if (!own_scene) o.push_back("run.duration_s=1.0");
     o.push_back("output.interval_s=0.02");
+    // The reports show only the frames at 0.2, 0.4, 0.5, 0.6, 0.8 and 1.0 s (Report::figure_panels
+    // and the last frame), all on a 0.1 s grid: the frames between them were rendered for nothing.
+    // A case with its own scene keeps its own frames (its panel times are its own duration's).
+    if (!own_scene) o.push_back("output.frame_interval_s=0.1");
   }
   if (own_scene) o.insert(o.end(), k.scene_overrides.begin(), k.scene_overrides.end());
   return o;
@@ -103,6 +111,12 @@ CaseResult StudyCases::result(const CaseKey& key) const {
     r.times_s.push_back(t);
     r.swarm_vx_m_s.push_back(sum_n.first / sum_n.second);
   }
+  // A case folder from before output.frame_interval_s has a frame at every sample.
+  const nlohmann::json output =
+      s.value(nlohmann::json::json_pointer("/scene/output"), nlohmann::json::object());
+  const double interval_s = output.value("interval_s", 0.0);
+  r.frame_times_s = frame_times(
+      r.times_s, samples_per_frame(interval_s, output.value("frame_interval_s", interval_s)));
   r.last_frame = last_frame_in(r.folder);
   return r;
 }

@@ -43,6 +43,9 @@ struct CaseResult {
   bool stable_steady = false;
   std::vector<double> times_s;      // output samples
   std::vector<double> swarm_vx_m_s;  // mean v_x of the particles at each sample
+  // The time of each frame, frames/frame_k.png at frame_times_s[k]: every sample's time, or every
+  // n-th one with output.frame_interval_s = n output.interval_s (the case's scene echo).
+  std::vector<double> frame_times_s;
   std::string last_frame;           // PNG path, empty when none
 };
 

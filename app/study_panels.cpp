@@ -1,6 +1,7 @@
-// case_frame_at and panel_times (see study_panels.hpp).
+// case_frame_at, frame_times and panel_times (see study_panels.hpp).
 #include "app/study_panels.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -9,7 +10,7 @@
 namespace pf::app {
 
 std::optional<PanelFrame> case_frame_at(const CaseResult& result, double t_s, std::string label) {
-  const std::vector<double>& t = result.times_s;
+  const std::vector<double>& t = result.frame_times_s;
   if (t.empty()) return std::nullopt;
   std::size_t best = 0;
   for (std::size_t k = 1; k < t.size(); ++k)
@@ -18,6 +19,13 @@ std::optional<PanelFrame> case_frame_at(const CaseResult& result, double t_s, st
                                     render::RunRecorder::frame_file_name(static_cast<long>(best));
   if (!std::filesystem::exists(png)) return std::nullopt;
   return PanelFrame{std::move(label), png.string()};
+}
+
+std::vector<double> frame_times(const std::vector<double>& sample_times, long samples_per_frame) {
+  std::vector<double> times;
+  const std::size_t every = static_cast<std::size_t>(std::max(1L, samples_per_frame));
+  for (std::size_t k = 0; k < sample_times.size(); k += every) times.push_back(sample_times[k]);
+  return times;
 }
 
 std::vector<double> panel_times(double end_s, int n) {

@@ -16,9 +16,13 @@ struct PanelFrame {
   std::string png;  // the case's frames/frame_NNNNNN.png
 };
 
-// The case's frame nearest to t_s (its frames are its output samples, frame k at times_s[k]);
-// nullopt when the case has no samples or that frame is not on disk.
+// The case's frame nearest to t_s (frame k at frame_times_s[k]); nullopt when the case has no
+// frames or that frame is not on disk.
 std::optional<PanelFrame> case_frame_at(const CaseResult& result, double t_s, std::string label);
+
+// The times of a run's frames from those of its samples: every samples_per_frame-th sample from
+// the first (the frame cadence is a whole multiple of the sample cadence, both from step 0).
+std::vector<double> frame_times(const std::vector<double>& sample_times, long samples_per_frame);
 
 // n times evenly spread over (0, end_s]: end_s / n, 2 end_s / n, ..., end_s.
 std::vector<double> panel_times(double end_s, int n);

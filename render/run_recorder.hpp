@@ -1,4 +1,4 @@
-// RunRecorder: the observer the app's time loop calls every output interval (like Catalyst's
+// RunRecorder: the observer the app's time loop calls every frame interval (like Catalyst's
 // Execute): PNG frame, MP4 frame, VTK data.
 #pragma once
 

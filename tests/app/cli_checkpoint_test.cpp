@@ -1,7 +1,8 @@
 // Runs that survive (issue 7): SIGINT gives exit 130, a playable MP4, complete
 // CSV rows and an interrupted summary, and `pipeflow resume` completes the run
-// bit-identically; foreign checkpoints are refused; output failures stop the
-// run with a clear message and keep the last good checkpoint.
+// bit-identically, keeping the frame cadence of output.frame_interval_s; foreign
+// checkpoints are refused; output failures stop the run with a clear message and
+// keep the last good checkpoint.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -14,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "render/run_recorder.hpp"
 #include "tests/app/cli_runner.hpp"
 
 namespace pf::app {
@@ -96,6 +98,41 @@ TEST(CliCheckpoint, SigintLeavesAPlayableRunThatResumeCompletesBitIdentically) {
   EXPECT_EQ(first_segment + video_frames(stopped + "/survive.part2.mp4"),
             video_frames(straight + "/survive.mp4"));
   EXPECT_EQ(final_summary["particles"], nlohmann::json::parse(read_text(straight + "/summary.json"))["particles"]);
+}
+
+// output.frame_interval_s = 2 x output.interval_s through a stop and a resume: frames at every
+// second sample of the whole run (t = 0, 4, ..., 48 ms: 13), numbered on from where the stop
+// left them, each the same picture as the uninterrupted run's frame of that number.
+TEST(CliCheckpoint, ResumeKeepsTheFrameCadenceAndNumbering) {
+  const std::string scene = write_temp_file("survive_frames.yaml", kScene);
+  const std::string cadence =
+      " --set output.frame_interval_s=0.004 --set output.png_frames=true --set output.video=false";
+  const std::string straight = fresh_dir("frames_straight"), stopped = fresh_dir("frames_stopped");
+  ASSERT_EQ(run_pipeflow("run " + scene + " --quiet --out " + straight + cadence).exit_code, 0);
+  const long kFrames = 13;
+  ASSERT_EQ(nlohmann::json::parse(read_text(straight + "/summary.json"))["frames"], kFrames);
+
+  const int stop = testing::run_and_interrupt(
+      pipeflow_binary(),
+      {"run", scene, "--out", stopped, "--quiet", "--set", "output.frame_interval_s=0.004", "--set",
+       "output.png_frames=true", "--set", "output.video=false"},
+      stopped + "/particles.csv", 12);
+  ASSERT_EQ(stop, 130);
+  const long first_part = nlohmann::json::parse(read_text(stopped + "/summary.json"))["frames"];
+  EXPECT_GT(first_part, 0);
+  EXPECT_LT(first_part, kFrames) << "the run must stop before its end";
+  EXPECT_FALSE(fs::exists(stopped + "/frames/" + render::RunRecorder::frame_file_name(first_part)));
+
+  const auto resumed = run_pipeflow("resume " + stopped + " --quiet");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(nlohmann::json::parse(read_text(stopped + "/summary.json"))["frames"], kFrames);
+  EXPECT_EQ(read_text(stopped + "/particles.csv"), read_text(straight + "/particles.csv"));
+  for (long k = 0; k < kFrames; ++k) {
+    const std::string name = "/frames/" + render::RunRecorder::frame_file_name(k);
+    ASSERT_TRUE(fs::exists(stopped + name)) << name;
+    EXPECT_EQ(read_text(stopped + name), read_text(straight + name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(stopped + "/frames/" + render::RunRecorder::frame_file_name(kFrames)));
 }
 
 TEST(CliCheckpoint, CheckpointOfAnotherSceneIsRefused) {

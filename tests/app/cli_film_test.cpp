@@ -8,6 +8,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <utility>
 
 #include "render/image.hpp"
 #include "render/image_compare.hpp"
@@ -125,13 +127,51 @@ TEST(CliFilm, BadInputsAreRefusedWithOneClearError) {
   EXPECT_NE(r.output.find("scene.json"), std::string::npos) << r.output;
 }
 
-TEST(CliFilm, SweepWritesTheFilmOfItsCases) {
-  const std::string scene = write_temp_file("film_sweep.yaml", tiny_scene("sw", 0.5, 3));
+// Film frame k is frame k of each run: runs that render at different cadences would put
+// different times side by side, so they are refused before any of them runs.
+TEST(CliFilm, RunsOfDifferentFrameIntervalsAreRefusedBeforeAnyRuns) {
+  std::string sparse_scene = tiny_scene("sparse", 0.5, 3);
+  const std::string every_sample = "png_frames: true";
+  sparse_scene.replace(sparse_scene.find(every_sample), every_sample.size(),
+                       "png_frames: true, frame_interval_s: 0.004");
+  const std::string a = write_temp_file("film_dense.yaml", tiny_scene("dense", 0.5, 3));
+  const std::string b = write_temp_file("film_sparse.yaml", sparse_scene);
+  const fs::path out = fs::path(a).parent_path() / "film_mixed";
+  fs::remove_all(out);
+  const auto r = run_pipeflow("film " + a + " " + b + " --quiet --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("renders a frame every 0.002 s and " + b + " every 0.004 s"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("expected one output.frame_interval_s"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "dense")) << "nothing runs";
+}
+
+// `sweep --film` of a 3-frame tiny scene over `vary` (KEY=V1,V2) into a fresh folder: the
+// command's result and the folder.
+std::pair<testing::CommandResult, std::string> film_sweep(const std::string& file,
+                                                          const std::string& name,
+                                                          const std::string& vary) {
+  const std::string scene = write_temp_file(file, tiny_scene(name, 0.5, 3));
   const std::string out = scene + ".out";
   fs::remove_all(out);
-  const auto r = run_pipeflow("sweep " + scene +
-                              " --vary initial_flow.velocity_m_s=0.5,1.0 --film --jobs 2 --quiet "
-                              "--out " + out);
+  return {
+      run_pipeflow("sweep " + scene + " --vary " + vary + " --film --jobs 2 --quiet --out " + out),
+      out};
+}
+
+// A sweep over the frame interval still writes its results, but no film of them.
+TEST(CliFilm, SweepOverTheFrameIntervalWritesNoFilm) {
+  const auto [r, out] =
+      film_sweep("film_sweep_cadence.yaml", "swc", "output.frame_interval_s=0.002,0.004");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("expected one output.frame_interval_s"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(out + "/sweep.csv"));
+  EXPECT_FALSE(fs::exists(out + "/film.mp4"));
+}
+
+TEST(CliFilm, SweepWritesTheFilmOfItsCases) {
+  const auto [r, out] = film_sweep("film_sweep.yaml", "sw", "initial_flow.velocity_m_s=0.5,1.0");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto probe = render::testing::probe_video(out + "/film.mp4");
   EXPECT_EQ(probe.frames, 3);

@@ -4,10 +4,11 @@
 // (the bytes are 19 + 4 doubles per lattice cell under the default AA
 // streaming, 2 x 19 + 4 under fluid.streaming: pull, and floats for the
 // populations under fluid.precision: float32: pipe_simulation.hpp),
-// what pipe3d does not carry is refused with the key named, and spheres write
-// the particle outputs of 2D disks.
+// what pipe3d does not carry is refused with the key named, spheres write
+// the particle outputs of 2D disks, and frames follow output.frame_interval_s.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -64,6 +65,27 @@ TEST(CliPipe3d, PerspectiveViewAddsItsStripToEveryFrame) {
   const render::Image frame = render::read_png(out + "/frames/frame_000004.png");
   EXPECT_EQ(frame.width, 600);
   EXPECT_EQ(frame.height, 220);
+}
+
+// output.frame_interval_s in 3D: the mid-plane frames, their VTK files and the whole field's
+// .vti every 1 ms (steps 0, 10, 20), the CSV rows every 0.5 ms.
+TEST(CliPipe3d, FramesAndVolumesFollowTheFrameInterval) {
+  const std::string scene = write_temp_file("frames_pipe3d.yaml", kSmallPipe);
+  const std::string out = scene + ".run";
+  std::filesystem::remove_all(out);
+  const auto r = run_pipeflow("run " + scene +
+                              " --quiet --set output.png_frames=true --set output.vtk=true"
+                              " --set output.width=200 --set output.height=40"
+                              " --set output.frame_interval_s=0.001 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(testing::count_lines(out + "/flow.csv"), 6);  // t = 0, 0.5, 1, 1.5, 2 ms and the header
+  for (const char* file : {"/frames/frame_000002.png", "/vtk/small-pipe3d_fluid_000002.vti",
+                           "/vtk/small-pipe3d_volume_000002.vti"})
+    EXPECT_TRUE(std::filesystem::exists(out + file)) << file;
+  for (const char* file : {"/frames/frame_000003.png", "/vtk/small-pipe3d_fluid_000003.vti",
+                           "/vtk/small-pipe3d_volume_000003.vti"})
+    EXPECT_FALSE(std::filesystem::exists(out + file)) << file;
+  EXPECT_EQ(nlohmann::json::parse(read_text(out + "/summary.json"))["frames"], 3);
 }
 
 TEST(CliPipe3d, CheckStatesTheMemoryNeeded) {

@@ -1,7 +1,9 @@
 // `pipeflow run` end to end on a small water-only scene: outputs exist and hold
-// what the scene asked for; --set reaches the engine.
+// what the scene asked for; --set reaches the engine; output.frame_interval_s renders every n-th
+// sample of the validation scene and a value that is no multiple stops the run.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -50,6 +52,57 @@ TEST(CliRun, SetOverrideReachesTheEngine) {
   const auto summary = nlohmann::json::parse(read_text(out + "/summary.json"));
   EXPECT_NEAR(summary["lattice"]["tau0"].get<double>(), 0.50009, 1e-12);
   EXPECT_DOUBLE_EQ(summary["scene"]["fluid"]["viscosity_m2_s"].get<double>(), 3e-6);
+}
+
+// How many files in `folder` have names that start with `prefix` and end with `extension`.
+int files_in(const std::filesystem::path& folder, const std::string& prefix,
+             const std::string& extension) {
+  int n = 0;
+  if (!std::filesystem::is_directory(folder)) return 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) == 0 && entry.path().extension() == extension) ++n;
+  }
+  return n;
+}
+
+// output.frame_interval_s = 2 x output.interval_s on the validation scene: every sample in the
+// CSVs, a frame (PNG and the recorder's VTK files) at every second sample, numbered from 0.
+TEST(CliRun, FramesEveryFrameIntervalAndCsvRowsEveryOutputInterval) {
+  const std::string out = std::string(PIPEFLOW_BINARY_DIR) + "/tests/frame_interval_run";
+  std::filesystem::remove_all(out);
+  const auto r = run_pipeflow(std::string("run ") + PIPEFLOW_SOURCE_DIR +
+                              "/scenes/validation.yaml --quiet --out " + out +
+                              " --set run.duration_s=0.004 --set output.interval_s=0.001"
+                              " --set output.frame_interval_s=0.002 --set output.video=false"
+                              " --set output.png_frames=true --set output.vtk=true"
+                              " --set run.threads=1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Samples at t = 0, 1, 2, 3, 4 ms (five beads each) under the header; frames at 0, 2, 4 ms.
+  EXPECT_EQ(testing::count_lines(out + "/flow.csv"), 6);
+  EXPECT_EQ(testing::count_lines(out + "/particles.csv"), 1 + 5 * 5);
+  EXPECT_EQ(files_in(out + "/frames", "frame_", ".png"), 3);
+  for (const char* frame : {"frame_000000.png", "frame_000001.png", "frame_000002.png"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/frames/" + frame)) << frame;
+  EXPECT_EQ(files_in(out + "/vtk", "validation_fluid_", ".vti"), 3);
+  const auto summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  EXPECT_EQ(summary["frames"], 3);
+  EXPECT_DOUBLE_EQ(summary["scene"]["output"]["frame_interval_s"].get<double>(), 0.002);
+  // The echo that `pipeflow resume` reads carries the cadence too.
+  const auto echo = nlohmann::json::parse(read_text(out + "/scene.json"));
+  EXPECT_DOUBLE_EQ(echo["output"]["frame_interval_s"].get<double>(), 0.002);
+  EXPECT_DOUBLE_EQ(echo["output"]["interval_s"].get<double>(), 0.001);
+}
+
+TEST(CliRun, AFrameIntervalThatIsNoMultipleStopsTheRunBeforeAnyStep) {
+  const std::string scene = write_temp_file("small_frames.yaml", kSmallScene);
+  const auto r = run_pipeflow("run " + scene + " --quiet --out " + scene +
+                              ".run --set output.frame_interval_s=0.0012");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--set output.frame_interval_s: output.frame_interval_s: expected a "
+                          "whole multiple"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace

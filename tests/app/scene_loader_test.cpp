@@ -144,5 +144,54 @@ TEST(SceneLoader, LatticeTooLargeToAllocateIsRefused) {
   EXPECT_NE(p[0].message.find("lattice cells; at most"), std::string::npos) << p[0].message;
 }
 
+// output.frame_interval_s: left out, a frame at every sample; a whole multiple of
+// output.interval_s (to round-off) is taken; anything else is refused at its own line and key.
+TEST(SceneLoader, FrameIntervalDefaultsToTheOutputInterval) {
+  const Scene s = load_scene_text("output:\n  interval_s: 0.005\n", "x.yaml");
+  EXPECT_DOUBLE_EQ(s.output.frame_interval_s, 0.005);
+  // An interval set on the command line carries the default with it (the study's quick cases).
+  const Scene set =
+      load_scene_text("name: x\n", "x.yaml", {parse_override("output.interval_s=0.01")});
+  EXPECT_DOUBLE_EQ(set.output.frame_interval_s, 0.01);
+}
+
+TEST(SceneLoader, FrameIntervalTakesAWholeMultipleOfTheOutputInterval) {
+  // 0.1 / 0.02 and 0.3 / 0.1 are 5 and 3 only to round-off (0.3 / 0.1 = 2.9999999999999996).
+  for (const char* yaml : {"output: {interval_s: 0.02, frame_interval_s: 0.1}\n",
+                           "output: {interval_s: 0.1, frame_interval_s: 0.3}\n",
+                           "output: {interval_s: 0.02, frame_interval_s: 0.02}\n"}) {
+    EXPECT_TRUE(problems_of(yaml).empty()) << yaml;
+  }
+  EXPECT_DOUBLE_EQ(load_scene_text("output: {interval_s: 0.02, frame_interval_s: 0.1}\n", "x.yaml")
+                       .output.frame_interval_s,
+                   0.1);
+}
+
+TEST(SceneLoader, FrameIntervalThatIsNoWholeMultipleIsRefusedWithItsKeyAndLine) {
+  for (const char* frame : {"0.05", "0.01", "0.0201"}) {  // 2.5 times, half, 1.005 times
+    const auto p = problems_of(
+        std::string("name: x\noutput:\n  interval_s: 0.02\n  frame_interval_s: ") + frame + "\n");
+    ASSERT_EQ(p.size(), 1u) << frame;
+    EXPECT_EQ(p[0].key_path, "output.frame_interval_s");
+    EXPECT_EQ(p[0].line, 4);
+    EXPECT_NE(p[0].message.find("expected a whole multiple"), std::string::npos) << p[0].message;
+    EXPECT_NE(p[0].message.find("output.interval_s = 0.02"), std::string::npos) << p[0].message;
+    EXPECT_NE(p[0].format().find("test.yaml:4:"), std::string::npos) << p[0].format();
+  }
+  const auto set = problems_of("name: x\n", {parse_override("output.frame_interval_s=0.03")});
+  ASSERT_EQ(set.size(), 1u);
+  EXPECT_EQ(set[0].file, "--set output.frame_interval_s");
+}
+
+TEST(SceneLoader, ABadOutputIntervalIsReportedOnceNotAgainAsAFrameIntervalProblem) {
+  const auto p = problems_of("output: {interval_s: -1, frame_interval_s: 0.05}\n");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].key_path, "output.interval_s");
+  const auto frame = problems_of("output: {frame_interval_s: 0}\n");
+  ASSERT_EQ(frame.size(), 1u);
+  EXPECT_EQ(frame[0].key_path, "output.frame_interval_s");
+  EXPECT_NE(frame[0].message.find("positive number (s)"), std::string::npos) << frame[0].message;
+}
+
 }  // namespace
 }  // namespace pf::app
