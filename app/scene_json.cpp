@@ -35,7 +35,8 @@ nlohmann::json bed_json(const sim::ParticlesConfig& p) {
       {"geometric_std", b.sizes.geometric_std},
       {"seed", b.seed},
       {"rest_speed_m_s", p.settling.rest_speed_m_s},
-      {"settle_max_s", p.settling.max_time_s}};
+      {"settle_max_s", p.settling.max_time_s},
+      {"settle_damping", p.settling.local_damping}};
   if (b.bed_height_m) j["bed_height_m"] = *b.bed_height_m;
   if (b.solid_fraction) j["solid_fraction"] = *b.solid_fraction;
   return j;

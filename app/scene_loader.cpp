@@ -171,6 +171,8 @@ void read_bed(MapReader r, sim::ParticlesConfig& p) {
   dem::SettlingOptions& settle = p.settling;
   settle.rest_speed_m_s = r.number("rest_speed_m_s", settle.rest_speed_m_s, positive("m/s"));
   settle.max_time_s = r.number("settle_max_s", settle.max_time_s, positive("s"));
+  settle.local_damping =
+      r.number("settle_damping", settle.local_damping, between(0.0, 0.95, ""));
   if (s.max_diameter_m < s.min_diameter_m)
     r.problem("max_diameter_m", fmt::format("max_diameter_m = {} is below min_diameter_m = {}",
                                             s.max_diameter_m, s.min_diameter_m));

@@ -17,6 +17,7 @@ double max_disk_speed_m_s(std::span<const Disk> disks) {
 SettledBed settle_bed(const DemParameters& parameters, std::vector<Disk> disks,
                       const SettlingOptions& options) {
   DemSystem dem(parameters, std::move(disks));
+  dem.set_local_damping(options.local_damping);
   SettledBed settled;
   // At least one interval: the deposit starts at zero speed with unloaded contacts, which is
   // not rest.

@@ -120,12 +120,34 @@ void DemSystem::set_kick_gains(double half_dt_s) {
 void DemSystem::kick(double half_dt_s) {
   set_kick_gains(half_dt_s);
   const Eigen::Vector2d& gravity_m_s2 = parameters_.gravity_m_s2;
+  if (local_damping_ == 0.0) {
+    for (std::size_t i = 0; i < disks_.size(); ++i) {
+      Disk& disk = disks_[i];
+      disk.velocity_m_s +=
+          velocity_gain_s_kg_[i] * total_force_N(disk, submerged_mass_kg_[i], gravity_m_s2);
+      disk.omega_rad_s += spin_gain_s_kg_m2_[i] * (disk.contact_torque_N_m + disk.hydro_torque_N_m);
+    }
+    return;
+  }
+  // F - alpha |F| sgn(v), per component; sgn(0) = 0 leaves a disk at rest its whole force.
+  const auto damped = [alpha = local_damping_](double force, double velocity) {
+    const double against = velocity > 0.0 ? 1.0 : (velocity < 0.0 ? -1.0 : 0.0);
+    return force - alpha * std::abs(force) * against;
+  };
   for (std::size_t i = 0; i < disks_.size(); ++i) {
     Disk& disk = disks_[i];
-    disk.velocity_m_s +=
-        velocity_gain_s_kg_[i] * total_force_N(disk, submerged_mass_kg_[i], gravity_m_s2);
-    disk.omega_rad_s += spin_gain_s_kg_m2_[i] * (disk.contact_torque_N_m + disk.hydro_torque_N_m);
+    const Eigen::Vector2d force = total_force_N(disk, submerged_mass_kg_[i], gravity_m_s2);
+    const double torque = disk.contact_torque_N_m + disk.hydro_torque_N_m;
+    disk.velocity_m_s.x() += velocity_gain_s_kg_[i] * damped(force.x(), disk.velocity_m_s.x());
+    disk.velocity_m_s.y() += velocity_gain_s_kg_[i] * damped(force.y(), disk.velocity_m_s.y());
+    disk.omega_rad_s += spin_gain_s_kg_m2_[i] * damped(torque, disk.omega_rad_s);
   }
+}
+
+void DemSystem::set_local_damping(double alpha) {
+  if (!(alpha >= 0.0 && alpha < 1.0))
+    throw std::invalid_argument("DemSystem: the local damping must lie in [0, 1)");
+  local_damping_ = alpha;
 }
 
 Eigen::Vector2d DemSystem::submerged_weight_N(const Disk& disk) const {

@@ -68,6 +68,14 @@ class DemSystem {
   // One velocity-Verlet substep.
   void step(double dt_s);
 
+  // Cundall's local non-viscous damping (Cundall & Strack 1979; PFC, YADE's NewtonIntegrator):
+  // each kick takes alpha |F| off every force and torque component against the motion.
+  // It damps every mode of a pile alike, the slow collective ones too, and changes no static
+  // equilibrium (it vanishes with the velocity): for settling a deposit to rest, not for a
+  // flow. 0, the default, is the undamped integrator bit for bit.
+  void set_local_damping(double alpha);
+  double local_damping() const { return local_damping_; }
+
   // Written by the coupling before advance(); held until set again.
   void set_hydrodynamic_load(std::size_t index, const Eigen::Vector2d& force_N, double torque_N_m);
   void clear_hydrodynamic_loads();
@@ -110,6 +118,7 @@ class DemSystem {
   std::vector<double> velocity_gain_s_kg_;
   std::vector<double> spin_gain_s_kg_m2_;
   double gains_half_dt_s_ = 0.0;
+  double local_damping_ = 0.0;
   double contact_period_s_ = 0.0;
   double time_s_ = 0.0;
 };

@@ -1,5 +1,5 @@
 // The deposited bed: every disk rests on the floor, against an end wall or cradled between two
-// disks below it, nothing overlaps, and a short DEM settling brings the pile to rest.
+// disks below it, and nothing overlaps (its settling: bed_settling_test.cpp).
 #include "engine/dem/bed_deposition.hpp"
 
 #include <gtest/gtest.h>
@@ -9,8 +9,8 @@
 #include <numbers>
 #include <vector>
 
-#include "engine/dem/bed_settling.hpp"
 #include "engine/dem/cell_list.hpp"
+#include "engine/dem/dem_system.hpp"
 #include "engine/dem/dem_validation.hpp"
 #include "engine/diag/bed_structure.hpp"
 
@@ -170,32 +170,6 @@ TEST(BedDeposition, TenThousandDisksArePlacedAndValid) {
   DemParameters parameters;
   parameters.domain = domain;
   EXPECT_TRUE(validate_dem_setup(parameters, disks).empty());
-}
-
-// The rest criterion: after settling under buoyant weight, no disk moves faster than
-// 1e-6 m/s and no pair overlaps by more than 1% of a diameter (k = 2e7 N/m under the weight of
-// a 5 cm pile of 1 mm slabs overlaps by ~1e-8 m).
-TEST(BedSettling, TheDepositedBedComesToRestWithSmallOverlaps) {
-  DemParameters parameters;
-  parameters.domain = pipe(0.2);
-  // Rolling resistance as in scenes/dense-bed.yaml: without it frictional disk piles creep by
-  // rolling (docs/method.md section 10).
-  parameters.contact.rolling_model = RollingResistanceModel::elastic_plastic;
-  parameters.contact.rolling_friction = 0.1;
-  const SettledBed settled = settle_bed(parameters, deposit_bed(study_bed(150), parameters.domain));
-  EXPECT_TRUE(settled.at_rest) << "max speed " << settled.max_speed_m_s << " after "
-                               << settled.settling_time_s << " s";
-  EXPECT_LT(settled.max_speed_m_s, 1e-6);
-  double worst = 0.0;
-  for (const IndexPair& pair : find_pairs_brute_force(settled.disks, parameters.domain)) {
-    const Disk& a = settled.disks[pair.first];
-    const Disk& b = settled.disks[pair.second];
-    Eigen::Vector2d sep = b.position_m - a.position_m;
-    sep.x() = minimum_image(sep.x(), parameters.domain.length_m);
-    worst = std::max(worst, (a.radius_m + b.radius_m - sep.norm()) / (2.0 * std::min(a.radius_m, b.radius_m)));
-  }
-  EXPECT_LT(worst, 0.01);
-  EXPECT_FALSE(settled.history.empty());
 }
 
 }  // namespace
