@@ -4,6 +4,8 @@
 // core idle while the first works.
 #pragma once
 
+#include <omp.h>
+
 #include <exception>
 
 namespace pf {
@@ -22,12 +24,19 @@ void run_side_by_side(bool concurrent, First&& first, Second&& second) {
       failure[k] = std::current_exception();
     }
   };
-#pragma omp parallel sections num_threads(2) if (concurrent)
-  {
-#pragma omp section
+  if (!concurrent) {
     guarded(0, first);
-#pragma omp section
     guarded(1, second);
+  } else {
+    // One task per thread of a team of two, by thread number: an OpenMP `sections` construct may
+    // hand both sections to whichever thread arrives first. A team that got one thread runs both.
+#pragma omp parallel num_threads(2)
+    {
+      const int thread = omp_get_thread_num();
+      const bool alone = omp_get_num_threads() < 2;
+      if (thread == 0) guarded(0, first);
+      if (thread == 1 || alone) guarded(1, second);
+    }
   }
   for (const std::exception_ptr& e : failure)
     if (e) std::rethrow_exception(e);

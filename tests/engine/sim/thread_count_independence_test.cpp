@@ -12,8 +12,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <string>
 #include <vector>
 
+#include "engine/lbm/numerical_blowup.hpp"
 #include "tests/engine/sim/sim_test_configs.hpp"
 
 namespace pf::sim {
@@ -76,6 +78,33 @@ TEST(ThreadCountIndependence, BedRowUnderTheWallModelIsBitIdenticalOnOneTwoAndTh
   omp_set_num_threads(available);
   expect_identical(one, two);
   expect_identical(one, three);
+}
+
+// A particle that blows up is reported the same way on one thread and on two, where its check
+// runs beside the wall model: the same step and the same message (the speed bound is set so low
+// that the first step's bead motion exceeds it).
+TEST(ThreadCountIndependence, AParticleBlowUpReadsTheSameOnOneAndTwoThreads) {
+  const int available = omp_get_max_threads();
+  SimulationConfig c = bed_row_under_wall_model();
+  c.max_particle_speed_m_s = 1e-9;
+  std::string messages[2];
+  long steps[2] = {0, 0};
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Simulation sim(c);
+    try {
+      for (int s = 0; s < 10; ++s) sim.step();
+      ADD_FAILURE() << "no blow-up on " << threads << " threads";
+    } catch (const lbm::NumericalBlowup& e) {
+      messages[threads - 1] = e.what();
+      steps[threads - 1] = e.step();
+    }
+  }
+  omp_set_num_threads(available);
+  EXPECT_EQ(steps[0], 1);
+  EXPECT_EQ(steps[0], steps[1]);
+  EXPECT_EQ(messages[0], messages[1]);
+  EXPECT_NE(messages[0].find("particle blow-up at step 1"), std::string::npos) << messages[0];
 }
 
 }  // namespace
