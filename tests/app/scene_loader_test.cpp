@@ -44,6 +44,20 @@ TEST(SceneLoader, UnknownKeySuggestsTheNearestKnownOne) {
   EXPECT_NE(p[0].message.find("did you mean 'viscosity_m2_s'"), std::string::npos) << p[0].message;
 }
 
+TEST(SceneLoader, BedSettlingDampingDefaultsToPfcsValueAndStaysBelowOne) {
+  const std::string bed = "particles:\n  layout: bed\n  count: 10\n  bed:\n";
+  EXPECT_DOUBLE_EQ(load_scene_text(bed + "    seed: 1\n", "bed.yaml").simulation.particles.settling.local_damping,
+                   0.7);
+  EXPECT_DOUBLE_EQ(
+      load_scene_text(bed + "    settle_damping: 0\n", "bed.yaml").simulation.particles.settling.local_damping,
+      0.0);
+  const auto p = problems_of(bed + "    settle_damping: 1.0\n");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].line, 5);
+  EXPECT_EQ(p[0].key_path, "particles.bed.settle_damping");
+  EXPECT_NE(p[0].message.find("[0, 0.95]"), std::string::npos) << p[0].message;
+}
+
 TEST(SceneLoader, WrongTypeSaysWhatWasExpected) {
   const auto p = problems_of("pipe:\n  length_m: long\n");
   ASSERT_EQ(p.size(), 1u);
