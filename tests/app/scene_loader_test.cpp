@@ -46,11 +46,12 @@ TEST(SceneLoader, UnknownKeySuggestsTheNearestKnownOne) {
 
 TEST(SceneLoader, BedSettlingDampingDefaultsToPfcsValueAndStaysBelowOne) {
   const std::string bed = "particles:\n  layout: bed\n  count: 10\n  bed:\n";
-  EXPECT_DOUBLE_EQ(load_scene_text(bed + "    seed: 1\n", "bed.yaml").simulation.particles.settling.local_damping,
+  EXPECT_DOUBLE_EQ(load_scene_text(bed + "    seed: 1\n", "bed.yaml")
+                       .simulation.particles.settling.local_damping,
                    0.7);
-  EXPECT_DOUBLE_EQ(
-      load_scene_text(bed + "    settle_damping: 0\n", "bed.yaml").simulation.particles.settling.local_damping,
-      0.0);
+  EXPECT_DOUBLE_EQ(load_scene_text(bed + "    settle_damping: 0\n", "bed.yaml")
+                       .simulation.particles.settling.local_damping,
+                   0.0);
   const auto p = problems_of(bed + "    settle_damping: 1.0\n");
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].line, 5);
@@ -104,7 +105,8 @@ TEST(SceneLoader, MachNumberTooHighIsRefused) {
 }
 
 TEST(SceneLoader, OverridesReachTheSceneAndAreBlamedOnTheCommandLine) {
-  const Scene s = load_scene_text("name: x\n", "x.yaml", {parse_override("fluid.viscosity_m2_s=2e-6")});
+  const Scene s =
+      load_scene_text("name: x\n", "x.yaml", {parse_override("fluid.viscosity_m2_s=2e-6")});
   EXPECT_DOUBLE_EQ(s.simulation.fluid.viscosity_m2_s, 2e-6);
   const auto p = problems_of("name: x\n", {parse_override("fluid.viscosity_m2_s=-2")});
   ASSERT_EQ(p.size(), 1u);

@@ -38,7 +38,8 @@ double worst_overlap_fraction(const std::vector<Disk>& disks, const Domain& doma
     const Disk& b = disks[pair.second];
     Eigen::Vector2d sep = b.position_m - a.position_m;
     sep.x() = minimum_image(sep.x(), domain.length_m);
-    worst = std::max(worst, (a.radius_m + b.radius_m - sep.norm()) / (2.0 * std::min(a.radius_m, b.radius_m)));
+    worst = std::max(
+        worst, (a.radius_m + b.radius_m - sep.norm()) / (2.0 * std::min(a.radius_m, b.radius_m)));
   }
   return worst;
 }

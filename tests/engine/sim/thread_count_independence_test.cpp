@@ -31,7 +31,7 @@ SimulationConfig six_disks() {
   c.fluid.smagorinsky_constant = 0.14;
   testing::uniform_stream(c, 0.5);
   c.particles.density_kg_m3 = 2650;
-  c.particles.disks = {{0.020, 0.015, 0.012, 0.1, 0.02}, {0.045, 0.030, 0.012, -0.1, 0.0},
+  c.particles.disks = {{0.020, 0.015, 0.012, 0.1, 0.02},  {0.045, 0.030, 0.012, -0.1, 0.0},
                        {0.070, 0.020, 0.012, 0.0, -0.05}, {0.095, 0.040, 0.012, 0.05, 0.0},
                        {0.120, 0.015, 0.012, 0.0, 0.1},   {0.158, 0.035, 0.012, 0.2, 0.0}};
   return c;
@@ -41,7 +41,8 @@ SimulationConfig six_disks() {
 SimulationConfig bed_row_under_wall_model() {
   SimulationConfig c = six_disks();
   c.fluid.wall_model = lbm::WallModel::kMixingLength;
-  for (std::size_t k = 0; k < c.particles.disks.size(); ++k) c.particles.disks[k].y_m = 0.0065 + 0.002 * (k % 2);
+  for (std::size_t k = 0; k < c.particles.disks.size(); ++k)
+    c.particles.disks[k].y_m = 0.0065 + 0.002 * (k % 2);
   return c;
 }
 
