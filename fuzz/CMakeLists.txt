@@ -9,6 +9,7 @@ endif()
 
 # Only the scene-loading part of pf_app: pf_app itself needs MPI (and, usually, the renderer).
 add_library(pf_fuzz_scene_loading STATIC
+  ${PROJECT_SOURCE_DIR}/app/output_cadence.cpp
   ${PROJECT_SOURCE_DIR}/app/scene_loader.cpp
   ${PROJECT_SOURCE_DIR}/app/yaml_reader.cpp
   ${PROJECT_SOURCE_DIR}/app/scene_error.cpp
