@@ -74,7 +74,6 @@ class DemSystem {
   // equilibrium (it vanishes with the velocity): for settling a deposit to rest, not for a
   // flow. 0, the default, is the undamped integrator bit for bit.
   void set_local_damping(double alpha);
-  double local_damping() const { return local_damping_; }
 
   // Written by the coupling before advance(); held until set again.
   void set_hydrodynamic_load(std::size_t index, const Eigen::Vector2d& force_N, double torque_N_m);
