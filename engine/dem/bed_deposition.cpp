@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/dem/support_network.hpp"
+
 namespace pf::dem {
 
 namespace {
@@ -19,10 +21,15 @@ constexpr int kMaxRollEvents = 10000;
 // Relative slack of a contact: path events closer than this to the current position are the
 // contact the disk already has.
 constexpr double kContactSlack = 1e-9;
+// Drops of one disk before it is kept where it would tip a disk below (see deposit_bed).
+constexpr int kRedrawsForANetworkFit = 100;
 
 struct Resting {
   Eigen::Vector2d centre;
   int support = -1;  // the disk it rolls on; -1: it rests (floor, or cradled)
+  // At rest in a cradle of two disks: their indices and the contact normals into it.
+  int cradle[2] = {-1, -1};
+  Eigen::Vector2d cradle_normal[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
 };
 
 // Disks already placed, bucketed by x columns at least one largest diameter wide, so that a
@@ -70,8 +77,8 @@ class Depositor {
   Depositor(const Domain& domain, double largest_diameter_m)
       : domain_(domain), grid_(domain, largest_diameter_m), largest_radius_m_(0.5 * largest_diameter_m) {}
 
-  // Where a disk of this radius dropped at x comes to rest.
-  Eigen::Vector2d rest_position(double x_m, double radius_m, std::mt19937_64& rng) {
+  // Where a disk of this radius dropped at x comes to rest, and what holds it there.
+  Resting rest_position(double x_m, double radius_m, std::mt19937_64& rng) {
     Resting state = drop({x_m, std::numeric_limits<double>::infinity()}, radius_m, -1);
     for (int event = 0; state.support >= 0; ++event) {
       if (event == kMaxRollEvents) {
@@ -82,7 +89,21 @@ class Depositor {
       }
       state = roll(state, radius_m, rng);
     }
-    return state.centre;
+    return state;
+  }
+
+  // Whether a disk there would overlap a placed one by more than the contact slack: the
+  // rolling's path events are exact to round-off, but a rare degenerate path (a roll that
+  // starts in a contact and runs into that disk) is caught here rather than kept.
+  bool overlaps_placed(const Eigen::Vector2d& centre, double radius_m) const {
+    bool overlaps = false;
+    grid_.for_each_near(centre.x(), radius_m + largest_radius_m_, [&](int j) {
+      const Disk& d = placed_[j];
+      const double reach = radius_m + d.radius_m;
+      const Eigen::Vector2d gap(dx(d.position_m.x(), centre.x()), centre.y() - d.position_m.y());
+      if (gap.norm() < reach * (1.0 - 1e3 * kContactSlack)) overlaps = true;
+    });
+    return overlaps;
   }
 
   void add(const Disk& disk) {
@@ -199,10 +220,11 @@ class Depositor {
             .normalized();
     const double det = n1.x() * n2.y() - n1.y() * n2.x();
     const bool cradled = det != 0.0 && -n2.x() / det >= 0.0 && n1.x() / det >= 0.0;
+    if (cradled) return {end, -1, {state.support, next_support}, {n1, n2}};
     // Otherwise it rolls on down the disk it ran into, if that disk is below its centre. A
     // blocker above the centre with no cradle is a wedge: it rests there, and the DEM settling
     // that follows resolves the rare pile that is not quite stable.
-    if (cradled || n2.y() <= 0.0) return {end, -1};
+    if (n2.y() <= 0.0) return {end, -1};
     return {end, next_support};
   }
 
@@ -231,6 +253,7 @@ std::vector<Disk> deposit_bed(const BedDeposit& bed, const Domain& domain) {
   std::mt19937_64 rng(bed.seed);
   std::uniform_real_distribution<double> along(0.0, domain.length_m);
   Depositor depositor(domain, bed.sizes.max_diameter_m);
+  SupportNetwork network(bed.cradle_friction);
   const double pipe_area_m2 = domain.length_m * domain.height_m;
   double solid_area_m2 = 0.0;
   // A fill stops after as many consecutive misses as the pipe holds of its largest disks
@@ -246,9 +269,35 @@ std::vector<Disk> deposit_bed(const BedDeposit& bed, const Domain& domain) {
     if (bed.count <= 0 && !bed.solid_fraction && (!bed.bed_height_m || misses >= misses_to_stop))
       break;
     const double radius_m = 0.5 * draw_diameter(bed.sizes, rng);
-    double x_m = along(rng);
-    if (!domain.periodic_x) x_m = std::clamp(x_m, radius_m, domain.length_m - radius_m);
-    const Eigen::Vector2d centre = depositor.rest_position(x_m, radius_m, rng);
+    // A spot where the disk would tip a disk below it out of its cradle is not kept: the disk
+    // is dropped again elsewhere, and if it fits nowhere it is kept at the lowest spot it found
+    // (not the last, which would grow spikes on the surface).
+    Resting rest;
+    bool found = false;
+    const double weight = radius_m * radius_m;  // one density: the weight goes as the area
+    for (int attempt = 0; attempt < kRedrawsForANetworkFit; ++attempt) {
+      double x_m = along(rng);
+      if (!domain.periodic_x) x_m = std::clamp(x_m, radius_m, domain.length_m - radius_m);
+      const Resting candidate = depositor.rest_position(x_m, radius_m, rng);
+      if (depositor.overlaps_placed(candidate.centre, radius_m)) continue;
+      if (!bed.stable_network || candidate.cradle[0] < 0 ||
+          network.fits(candidate.cradle[0], candidate.cradle_normal[0], candidate.cradle[1],
+                       candidate.cradle_normal[1], weight)) {
+        rest = candidate;
+        found = true;
+        break;
+      }
+      if (!found || candidate.centre.y() < rest.centre.y()) rest = candidate;
+      found = true;
+    }
+    if (!found) {
+      std::ostringstream message;
+      message << "deposit_bed: disk " << placed + 1 << " (radius " << radius_m
+              << " m) found no place that overlaps nothing in " << kRedrawsForANetworkFit
+              << " drops";
+      throw std::runtime_error(message.str());
+    }
+    const Eigen::Vector2d centre = rest.centre;
     const double top_m = centre.y() + radius_m;
     if (bed.count <= 0 && !bed.solid_fraction && top_m > *bed.bed_height_m) {
       ++misses;
@@ -265,6 +314,11 @@ std::vector<Disk> deposit_bed(const BedDeposit& bed, const Domain& domain) {
     Disk disk = make_disk(placed + 1, radius_m, bed.density_kg_m3, bed.thickness_m);
     disk.position_m = centre;
     depositor.add(disk);
+    if (rest.cradle[0] >= 0)
+      network.add_cradled(rest.cradle[0], rest.cradle_normal[0], rest.cradle[1], rest.cradle_normal[1],
+                          weight);
+    else
+      network.add_fixed();
     solid_area_m2 += std::numbers::pi * radius_m * radius_m;
   }
   return depositor.placed();

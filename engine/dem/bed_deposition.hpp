@@ -38,6 +38,12 @@ struct BedDeposit {
   double density_kg_m3 = 2650.0;
   double thickness_m = kDefaultSlabThickness_m;
   std::uint64_t seed = 1;
+  // Keep a disk only where every disk it loads, down to the floor, can still be held by its
+  // cradle with Coulomb friction cradle_friction (support_network.hpp); otherwise drop it again
+  // elsewhere. false: each disk is checked on its own supports only (frictionless), and leaning
+  // columns may topple when the DEM settles.
+  bool stable_network = true;
+  double cradle_friction = 0.8;
 };
 
 // Ids 1..N in deposition order, velocities zero. Deterministic for a seed. Throws

@@ -70,6 +70,7 @@ dem::BedDeposit bed_deposit(const SimulationConfig& config) {
   bed.count = config.particles.count;
   bed.density_kg_m3 = config.particles.density_kg_m3;
   bed.thickness_m = config.lattice.thickness_m;
+  bed.cradle_friction = config.particles.contact.friction;
   return bed;
 }
 

@@ -123,5 +123,38 @@ TEST(BedSettling, LocalDampingSettlesTheBedFasterThanTheDashpotsAlone) {
       << "damped " << damped.settling_time_s << " s, undamped " << undamped.settling_time_s << " s";
 }
 
+// The dense-bed scene's contacts (scenes/dense-bed.yaml: k = 7.5e5 N/m, EPSD mu_r = 0.1).
+DemParameters scene_parameters(double length_m) {
+  DemParameters parameters = bed_parameters(length_m);
+  parameters.contact.normal_stiffness_N_m = 7.5e5;
+  parameters.contact.tangential_stiffness_N_m = 7.5e5;
+  return parameters;
+}
+
+// The deposit's network check (support_network.hpp) is what lets every bed rest in a few ms:
+// each of ten seeds of the 300-bead scene's bed comes to rest within 5 ms of settling
+// (1.5-2.5 ms measured), where the deposit checked disk by disk left seed 5 with a leaning
+// column that rolled for 0.19 s (docs/method.md section 10): unchecked, it still moves after
+// 20 ms.
+TEST(BedSettling, EverySeedOfTheSceneBedRestsWithinMilliseconds) {
+  const DemParameters parameters = scene_parameters(0.5);
+  SettlingOptions options;
+  options.max_time_s = 5e-3;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    BedDeposit bed;
+    bed.count = 300;
+    bed.seed = seed;
+    const SettledBed settled = settle_bed(parameters, deposit_bed(bed, parameters.domain), options);
+    EXPECT_TRUE(settled.at_rest) << "seed " << seed << ": " << settled.max_speed_m_s << " m/s after "
+                                 << settled.settling_time_s << " s";
+  }
+  BedDeposit unchecked;
+  unchecked.count = 300;
+  unchecked.seed = 5;
+  unchecked.stable_network = false;
+  options.max_time_s = 20e-3;
+  EXPECT_FALSE(settle_bed(parameters, deposit_bed(unchecked, parameters.domain), options).at_rest);
+}
+
 }  // namespace
 }  // namespace pf::dem
