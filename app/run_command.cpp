@@ -158,8 +158,8 @@ int run_command(const RunRequest& request) {
     fmt::print(stderr,
                "warning: {}: the bed did not come to rest within particles.bed.settle_max_s = {} s "
                "of settling (its fastest bead still moves at {:.3g} m/s, above {:.3g} m/s); the "
-               "flow starts from it. A longer settle_max_s lets it finish: a leaning column of "
-               "beads can take 0.1-0.3 s to topple and rest (docs/method.md section 10)\n",
+               "flow starts from it; a longer settle_max_s lets it finish (docs/method.md "
+               "section 10)\n",
                scene.file, scene.simulation.particles.settling.max_time_s, settling->max_speed_m_s,
                scene.simulation.particles.settling.rest_speed_m_s);
 
