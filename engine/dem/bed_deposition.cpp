@@ -30,6 +30,7 @@ struct Resting {
   // At rest in a cradle of two disks: their indices and the contact normals into it.
   int cradle[2] = {-1, -1};
   Eigen::Vector2d cradle_normal[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  bool on_floor = false;
 };
 
 // Disks already placed, bucketed by x columns at least one largest diameter wide, so that a
@@ -122,6 +123,7 @@ class Depositor {
   // Straight down from `from` until the floor or the first disk below (other than `ignore`).
   Resting drop(Eigen::Vector2d from, double r, int ignore) const {
     Resting best{{from.x(), r}, -1};
+    best.on_floor = true;
     grid_.for_each_near(from.x(), r + largest_radius_m_, [&](int j) {
       if (j == ignore) return;
       const Disk& d = placed_[j];
@@ -206,7 +208,11 @@ class Depositor {
       }
     });
     const Eigen::Vector2d end = point_at(first);
-    if (floor) return {{end.x(), r}, -1};
+    if (floor) {
+      Resting on_floor{{end.x(), r}, -1};
+      on_floor.on_floor = true;
+      return on_floor;
+    }
     if (end_wall) return {end, -1};
     if (next_support < 0) return drop(end, r, state.support);  // past the equator: fall again
     // Cradled when the two contacts' normal forces can carry the weight with both pushing
@@ -280,9 +286,13 @@ std::vector<Disk> deposit_bed(const BedDeposit& bed, const Domain& domain) {
       if (!domain.periodic_x) x_m = std::clamp(x_m, radius_m, domain.length_m - radius_m);
       const Resting candidate = depositor.rest_position(x_m, radius_m, rng);
       if (depositor.overlaps_placed(candidate.centre, radius_m)) continue;
-      if (!bed.stable_network || candidate.cradle[0] < 0 ||
-          network.fits(candidate.cradle[0], candidate.cradle_normal[0], candidate.cradle[1],
-                       candidate.cradle_normal[1], weight)) {
+      // A drop again may end only where the network can check it, or on the floor: an end wall
+      // or a wedge, unchecked, would gather the misfits (a column grew against a closed pipe's
+      // end wall until the bed no longer fitted).
+      const bool checked = candidate.cradle[0] >= 0;
+      if (!bed.stable_network || candidate.on_floor || (!checked && attempt == 0) ||
+          (checked && network.fits(candidate.cradle[0], candidate.cradle_normal[0],
+                                   candidate.cradle[1], candidate.cradle_normal[1], weight))) {
         rest = candidate;
         found = true;
         break;

@@ -40,8 +40,9 @@ struct BedDeposit {
   std::uint64_t seed = 1;
   // Keep a disk only where every disk it loads, down to the floor, can still be held by its
   // cradle with Coulomb friction cradle_friction (support_network.hpp); otherwise drop it again
-  // elsewhere. false: each disk is checked on its own supports only (frictionless), and leaning
-  // columns may topple when the DEM settles.
+  // elsewhere, up to 100 times, and keep it at the lowest of those spots if it fits in none.
+  // false: each disk is checked on its own supports only (frictionless), and leaning columns
+  // may topple when the DEM settles. The run sets cradle_friction to the contacts' mu.
   bool stable_network = true;
   double cradle_friction = 0.8;
 };

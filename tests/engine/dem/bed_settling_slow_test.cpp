@@ -9,8 +9,8 @@
 namespace pf::dem {
 namespace {
 
-// Rest criterion of the issue: no disk faster than 1e-6 m/s. Seeds 1-3 rested after 5.0, 3.5
-// and 3.5 ms of settling (docs/method.md section 10); 20 ms is the cap asked here.
+// Rest criterion of the issue: no disk faster than 1e-6 m/s. Seeds 1-5 rested after 5.0, 3.5,
+// 3.5, 6.0 and 5.0 ms of settling (docs/method.md section 10); 20 ms is the cap asked here.
 TEST(BedSettlingSlow, TenThousandDisksComeToRestWithinTwentyMilliseconds) {
   DemParameters parameters;
   parameters.domain.length_m = 0.5 * 10000 / 300.0;  // the scene's bed height

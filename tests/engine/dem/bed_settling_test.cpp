@@ -133,21 +133,28 @@ DemParameters scene_parameters(double length_m) {
 
 // The deposit's network check (support_network.hpp) is what lets every bed rest in a few ms:
 // each of ten seeds of the 300-bead scene's bed comes to rest within 5 ms of settling
-// (1.5-2.5 ms measured), where the deposit checked disk by disk left seed 5 with a leaning
-// column that rolled for 0.19 s (docs/method.md section 10): unchecked, it still moves after
-// 20 ms.
+// (1.5-3 ms measured), in the periodic pipe and between closed ends (where redrawn disks
+// that could rest against an end wall unchecked once grew a column there until the bed no
+// longer fitted: seed 4), whereas the deposit checked disk by disk left seed 5 with a leaning column that rolled for
+// 0.19 s (docs/method.md section 10): unchecked, it still moves after 20 ms.
 TEST(BedSettling, EverySeedOfTheSceneBedRestsWithinMilliseconds) {
-  const DemParameters parameters = scene_parameters(0.5);
   SettlingOptions options;
   options.max_time_s = 5e-3;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    BedDeposit bed;
-    bed.count = 300;
-    bed.seed = seed;
-    const SettledBed settled = settle_bed(parameters, deposit_bed(bed, parameters.domain), options);
-    EXPECT_TRUE(settled.at_rest) << "seed " << seed << ": " << settled.max_speed_m_s << " m/s after "
-                                 << settled.settling_time_s << " s";
+  for (const bool periodic : {true, false}) {
+    DemParameters parameters = scene_parameters(0.5);
+    parameters.domain.periodic_x = periodic;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      BedDeposit bed;
+      bed.count = 300;
+      bed.seed = seed;
+      const SettledBed settled =
+          settle_bed(parameters, deposit_bed(bed, parameters.domain), options);
+      EXPECT_TRUE(settled.at_rest) << "periodic " << periodic << ", seed " << seed << ": "
+                                   << settled.max_speed_m_s << " m/s after "
+                                   << settled.settling_time_s << " s";
+    }
   }
+  const DemParameters parameters = scene_parameters(0.5);
   BedDeposit unchecked;
   unchecked.count = 300;
   unchecked.seed = 5;
