@@ -325,8 +325,8 @@ std::vector<Disk> deposit_bed(const BedDeposit& bed, const Domain& domain) {
     disk.position_m = centre;
     depositor.add(disk);
     if (rest.cradle[0] >= 0)
-      network.add_cradled(rest.cradle[0], rest.cradle_normal[0], rest.cradle[1], rest.cradle_normal[1],
-                          weight);
+      network.add_cradled(rest.cradle[0], rest.cradle_normal[0], rest.cradle[1],
+                          rest.cradle_normal[1], weight);
     else
       network.add_fixed();
     solid_area_m2 += std::numbers::pi * radius_m * radius_m;

@@ -135,8 +135,9 @@ DemParameters scene_parameters(double length_m) {
 // each of ten seeds of the 300-bead scene's bed comes to rest within 5 ms of settling
 // (1.5-3 ms measured), in the periodic pipe and between closed ends (where redrawn disks
 // that could rest against an end wall unchecked once grew a column there until the bed no
-// longer fitted: seed 4), whereas the deposit checked disk by disk left seed 5 with a leaning column that rolled for
-// 0.19 s (docs/method.md section 10): unchecked, it still moves after 20 ms.
+// longer fitted: seed 4), whereas the deposit checked disk by disk left seed 5 with a leaning
+// column that rolled for 0.19 s (docs/method.md section 10): unchecked, it still moves after
+// 20 ms.
 TEST(BedSettling, EverySeedOfTheSceneBedRestsWithinMilliseconds) {
   SettlingOptions options;
   options.max_time_s = 5e-3;
