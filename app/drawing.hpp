@@ -42,14 +42,16 @@ std::unique_ptr<FilmRecorder> make_film_recorder(const std::string& out_dir,
                                                  const render::RecorderOutputs& files);
 
 // Receives the whole 3D fluid of a pipe3d run each frame interval: DIR/vtk/<scene>_volume_*.vti
-// and <scene>_volume.pvd for ParaView. Null in a build without the renderer.
+// and <scene>_volume.pvd for ParaView, numbered from first_record (a resumed run continues
+// them). Null in a build without the renderer.
 class VolumeRecorder {
  public:
   virtual ~VolumeRecorder() = default;
   virtual void record(const render::VolumeData& volume) = 0;
 };
 std::unique_ptr<VolumeRecorder> make_volume_recorder(const std::string& out_dir,
-                                                     const std::string& scene_name);
+                                                     const std::string& scene_name,
+                                                     long first_record = 0);
 
 // The PNGs stacked top to bottom into one picture. False when nothing could be drawn.
 bool write_stacked_png(const std::vector<std::string>& png_paths, const std::string& out_path);

@@ -31,7 +31,7 @@ std::unique_ptr<FilmRecorder> make_film_recorder(const std::string&, const std::
   return std::make_unique<NullFilmRecorder>(files.first_frame);
 }
 
-std::unique_ptr<VolumeRecorder> make_volume_recorder(const std::string&, const std::string&) {
+std::unique_ptr<VolumeRecorder> make_volume_recorder(const std::string&, const std::string&, long) {
   return nullptr;
 }
 

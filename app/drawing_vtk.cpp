@@ -34,8 +34,8 @@ class VtkFilmRecorder final : public FilmRecorder {
 
 class VtkVolumeRecorder final : public VolumeRecorder {
  public:
-  VtkVolumeRecorder(const std::string& out_dir, const std::string& scene_name)
-      : writer_(std::filesystem::path(out_dir) / "vtk", scene_name) {}
+  VtkVolumeRecorder(const std::string& out_dir, const std::string& scene_name, long first_record)
+      : writer_(std::filesystem::path(out_dir) / "vtk", scene_name, first_record) {}
   void record(const render::VolumeData& volume) override { writer_.write(volume); }
 
  private:
@@ -58,8 +58,9 @@ std::unique_ptr<FilmRecorder> make_film_recorder(const std::string& out_dir,
 }
 
 std::unique_ptr<VolumeRecorder> make_volume_recorder(const std::string& out_dir,
-                                                     const std::string& scene_name) {
-  return std::make_unique<VtkVolumeRecorder>(out_dir, scene_name);
+                                                     const std::string& scene_name,
+                                                     long first_record) {
+  return std::make_unique<VtkVolumeRecorder>(out_dir, scene_name, first_record);
 }
 
 bool write_stacked_png(const std::vector<std::string>& png_paths, const std::string& out_path) {

@@ -117,7 +117,7 @@ int run_pipe3d(const Scene& scene, const std::string& out_dir, const RunRequest&
       files.video_stem = fmt::format("{}.part{}", scene.name, segment + 1);
     }
     if (first && pictures) film = make_film_recorder(out_dir, scene.name, o, files);
-    if (first && o.vtk) volume = make_volume_recorder(out_dir, scene.name);
+    if (first && o.vtk) volume = make_volume_recorder(out_dir, scene.name, files.first_frame);
     // Collective: the sample and, on a frame step, the gathered fields on every rank (every rank
     // is at the same step, so all gather or none), the files on rank 0.
     const auto record = [&](bool with_frame) {

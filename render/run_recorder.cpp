@@ -25,7 +25,7 @@ RunRecorder::RunRecorder(std::filesystem::path output_dir, std::string scene_nam
   std::filesystem::create_directories(output_dir_, ec);
   if (!ec && write_png_) std::filesystem::create_directories(output_dir_ / "frames", ec);
   if (ec) throw std::runtime_error("cannot create output folder " + output_dir_.string() + ": " + ec.message());
-  if (write_vtk_data) vtk_.emplace(output_dir_ / "vtk", scene_name_);
+  if (write_vtk_data) vtk_.emplace(output_dir_ / "vtk", scene_name_, outputs.first_frame);
 }
 
 RunRecorder::~RunRecorder() {

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <regex>
 #include <stdexcept>
 
 namespace pf::render {
@@ -148,9 +149,28 @@ void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& e
   if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
 }
 
-VtkDataWriter::VtkDataWriter(std::filesystem::path directory, std::string scene_name)
-    : directory_(std::move(directory)), scene_name_(std::move(scene_name)) {
+std::vector<PvdEntry> read_pvd_records_before(const std::filesystem::path& path, long records) {
+  std::vector<PvdEntry> kept;
+  std::ifstream in(path);
+  if (!in) return kept;
+  // write_pvd's own lines: <DataSet timestep="T" group="" part="P" file="F"/>.
+  static const std::regex dataset(
+      R"re(<DataSet timestep="([^"]*)" group="" part="([0-9]+)" file="([^"]*_([0-9]+)\.[a-z]+)"/>)re");
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (!std::regex_search(line, m, dataset)) continue;
+    if (std::stol(m[4].str()) >= records) continue;
+    kept.push_back({std::stod(m[1].str()), std::stoi(m[2].str()), m[3].str()});
+  }
+  return kept;
+}
+
+VtkDataWriter::VtkDataWriter(std::filesystem::path directory, std::string scene_name,
+                             long first_record)
+    : directory_(std::move(directory)), scene_name_(std::move(scene_name)), frames_(first_record) {
   create_output_directory(directory_);
+  if (first_record > 0) entries_ = read_pvd_records_before(pvd_path(), first_record);
 }
 
 void VtkDataWriter::write(const FrameData& frame) {
@@ -181,9 +201,11 @@ void write_volume_vti(const VolumeData& v, const std::filesystem::path& path) {
   finish_write(writer.Get(), path);
 }
 
-VolumeSeriesWriter::VolumeSeriesWriter(std::filesystem::path directory, std::string scene_name)
-    : directory_(std::move(directory)), scene_name_(std::move(scene_name)) {
+VolumeSeriesWriter::VolumeSeriesWriter(std::filesystem::path directory, std::string scene_name,
+                                       long first_record)
+    : directory_(std::move(directory)), scene_name_(std::move(scene_name)), frames_(first_record) {
   create_output_directory(directory_);
+  if (first_record > 0) entries_ = read_pvd_records_before(pvd_path(), first_record);
 }
 
 void VolumeSeriesWriter::write(const VolumeData& volume) {

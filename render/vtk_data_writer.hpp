@@ -24,12 +24,17 @@ struct PvdEntry {
 };
 // Writes the collection to path.tmp and renames it over path, so a reader never sees half a file.
 void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries);
+// The entries of a collection that write_pvd wrote whose file is record number < records
+// (<name>_000123.<ext>): what a resumed run keeps of the run it continues. None when the file
+// is missing.
+std::vector<PvdEntry> read_pvd_records_before(const std::filesystem::path& path, long records);
 
 // One .vti + .vtp per record in directory, named <scene>_fluid_000123.vti and
-// <scene>_particles_000123.vtp, and <scene>.pvd rewritten after each record.
+// <scene>_particles_000123.vtp, and <scene>.pvd rewritten after each record. A resumed run
+// starts at record first_record and keeps the collection's earlier records.
 class VtkDataWriter {
  public:
-  VtkDataWriter(std::filesystem::path directory, std::string scene_name);
+  VtkDataWriter(std::filesystem::path directory, std::string scene_name, long first_record = 0);
   void write(const FrameData& frame);
   long frames_written() const { return frames_; }
   std::filesystem::path pvd_path() const { return directory_ / (scene_name_ + ".pvd"); }
@@ -46,10 +51,12 @@ class VtkDataWriter {
 void write_volume_vti(const VolumeData& volume, const std::filesystem::path& path);
 
 // One <scene>_volume_000123.vti per record in directory, with <scene>_volume_particles_000123.vtp
-// when the volume has particles, and <scene>_volume.pvd rewritten after each.
+// when the volume has particles, and <scene>_volume.pvd rewritten after each; resumed as
+// VtkDataWriter.
 class VolumeSeriesWriter {
  public:
-  VolumeSeriesWriter(std::filesystem::path directory, std::string scene_name);
+  VolumeSeriesWriter(std::filesystem::path directory, std::string scene_name,
+                     long first_record = 0);
   void write(const VolumeData& volume);
   long frames_written() const { return frames_; }
   std::filesystem::path pvd_path() const { return directory_ / (scene_name_ + "_volume.pvd"); }

@@ -102,11 +102,12 @@ TEST(CliCheckpoint, SigintLeavesAPlayableRunThatResumeCompletesBitIdentically) {
 
 // output.frame_interval_s = 2 x output.interval_s through a stop and a resume: frames at every
 // second sample of the whole run (t = 0, 4, ..., 48 ms: 13), numbered on from where the stop
-// left them, each the same picture as the uninterrupted run's frame of that number.
+// left them, each the same picture as the uninterrupted run's frame of that number, and the
+// same VTK collection.
 TEST(CliCheckpoint, ResumeKeepsTheFrameCadenceAndNumbering) {
   const std::string scene = write_temp_file("survive_frames.yaml", kScene);
-  const std::string cadence =
-      " --set output.frame_interval_s=0.004 --set output.png_frames=true --set output.video=false";
+  const std::string cadence = " --set output.frame_interval_s=0.004 --set output.png_frames=true "
+                              "--set output.video=false --set output.vtk=true";
   const std::string straight = fresh_dir("frames_straight"), stopped = fresh_dir("frames_stopped");
   ASSERT_EQ(run_pipeflow("run " + scene + " --quiet --out " + straight + cadence).exit_code, 0);
   const long kFrames = 13;
@@ -115,7 +116,7 @@ TEST(CliCheckpoint, ResumeKeepsTheFrameCadenceAndNumbering) {
   const int stop = testing::run_and_interrupt(
       pipeflow_binary(),
       {"run", scene, "--out", stopped, "--quiet", "--set", "output.frame_interval_s=0.004", "--set",
-       "output.png_frames=true", "--set", "output.video=false"},
+       "output.png_frames=true", "--set", "output.video=false", "--set", "output.vtk=true"},
       stopped + "/particles.csv", 12);
   ASSERT_EQ(stop, 130);
   const long first_part = nlohmann::json::parse(read_text(stopped + "/summary.json"))["frames"];
@@ -133,6 +134,10 @@ TEST(CliCheckpoint, ResumeKeepsTheFrameCadenceAndNumbering) {
     EXPECT_EQ(read_text(stopped + name), read_text(straight + name)) << name;
   }
   EXPECT_FALSE(fs::exists(stopped + "/frames/" + render::RunRecorder::frame_file_name(kFrames)));
+  // The VTK collection too: the resumed run numbers its records on and keeps the first part's.
+  EXPECT_EQ(read_text(stopped + "/vtk/survive.pvd"), read_text(straight + "/vtk/survive.pvd"));
+  EXPECT_EQ(read_text(stopped + "/vtk/survive_fluid_000000.vti"),
+            read_text(straight + "/vtk/survive_fluid_000000.vti"));
 }
 
 TEST(CliCheckpoint, CheckpointOfAnotherSceneIsRefused) {

@@ -77,5 +77,50 @@ TEST(RunRecorder, UnwritableFolderThrowsWithItsName) {
   }
 }
 
+// A resumed run (RecorderOutputs::first_frame) numbers its VTK records on and keeps the
+// collection's earlier ones: a run stopped after frame 2 (of 0..3, the checkpoint at 2) and
+// resumed writes records 2 and 3 again, and the .pvd lists 0..3 once each, in order.
+TEST(RunRecorder, AResumedRunContinuesTheVtkCollection) {
+  const auto dir = testing::scratch_dir() / "recorder_resumed";
+  std::filesystem::remove_all(dir);
+  RenderOptions ro;
+  ro.width = 200;
+  ro.height = 40;
+  const auto record = [&](RunRecorder& rec, int n) {
+    TestPatternOptions o;
+    o.nx = 50;
+    o.ny = 10;
+    o.dx_m = 5e-3;
+    o.time_s = 0.02 * n;
+    TestPattern pattern(o);
+    pattern.frame.scene_name = "demo";
+    rec.record(pattern.frame);
+  };
+  RecorderOutputs files{false, false, true, 0, ""};
+  {
+    RunRecorder first(dir, "demo", ro, VideoOptions{}, files);
+    for (int n = 0; n < 3; ++n) record(first, n);
+  }
+  files.first_frame = 2;
+  {
+    RunRecorder resumed(dir, "demo", ro, VideoOptions{}, files);
+    for (int n = 2; n < 4; ++n) record(resumed, n);
+    EXPECT_EQ(resumed.frames_recorded(), 4);
+  }
+  const std::vector<PvdEntry> entries = read_pvd_records_before(dir / "vtk" / "demo.pvd", 100);
+  ASSERT_EQ(entries.size(), 8u);
+  for (int n = 0; n < 4; ++n) {
+    char index[16];
+    std::snprintf(index, sizeof index, "%06d", n);
+    EXPECT_EQ(entries[2 * n].file, std::string("demo_fluid_") + index + ".vti");
+    EXPECT_EQ(entries[2 * n + 1].file, std::string("demo_particles_") + index + ".vtp");
+    EXPECT_EQ(entries[2 * n + 1].part, 1);
+    EXPECT_DOUBLE_EQ(entries[2 * n].time_s, 0.02 * n);
+    EXPECT_TRUE(std::filesystem::exists(dir / "vtk" / entries[2 * n].file));
+  }
+  EXPECT_TRUE(read_pvd_records_before(dir / "vtk" / "missing.pvd", 10).empty());
+  EXPECT_EQ(read_pvd_records_before(dir / "vtk" / "demo.pvd", 1).size(), 2u);
+}
+
 }  // namespace
 }  // namespace pf::render
