@@ -20,6 +20,18 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// The test pattern of scene "demo" on nx x ny cells of 5 mm at time t.
+TestPattern demo_frame(int nx, int ny, double time_s) {
+  TestPatternOptions o;
+  o.nx = nx;
+  o.ny = ny;
+  o.dx_m = 5e-3;
+  o.time_s = time_s;
+  TestPattern pattern(o);
+  pattern.frame.scene_name = "demo";
+  return pattern;
+}
+
 TEST(RunRecorder, WritesFramesVideoAndVtkData) {
   const auto dir = testing::scratch_dir() / "recorder";
   std::filesystem::remove_all(dir);
@@ -28,16 +40,7 @@ TEST(RunRecorder, WritesFramesVideoAndVtkData) {
   ro.height = 100;
   {
     RunRecorder rec(dir, "demo", ro, VideoOptions{}, true, true);
-    for (int n = 0; n < 4; ++n) {
-      TestPatternOptions o;
-      o.nx = 100;
-      o.ny = 20;
-      o.dx_m = 5e-3;
-      o.time_s = 0.02 * n;
-      TestPattern pattern(o);
-      pattern.frame.scene_name = "demo";
-      rec.record(pattern.frame);
-    }
+    for (int n = 0; n < 4; ++n) rec.record(demo_frame(100, 20, 0.02 * n).frame);
     EXPECT_EQ(rec.frames_recorded(), 4);
     rec.finish();
     rec.finish();  // idempotent
@@ -86,15 +89,8 @@ TEST(RunRecorder, AResumedRunContinuesTheVtkCollection) {
   RenderOptions ro;
   ro.width = 200;
   ro.height = 40;
-  const auto record = [&](RunRecorder& rec, int n) {
-    TestPatternOptions o;
-    o.nx = 50;
-    o.ny = 10;
-    o.dx_m = 5e-3;
-    o.time_s = 0.02 * n;
-    TestPattern pattern(o);
-    pattern.frame.scene_name = "demo";
-    rec.record(pattern.frame);
+  const auto record = [](RunRecorder& rec, int n) {
+    rec.record(demo_frame(50, 10, 0.02 * n).frame);
   };
   RecorderOutputs files{false, false, true, 0, ""};
   {
