@@ -2,11 +2,15 @@
 #include "app/dense_bed_study.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <iterator>
 #include <map>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -40,8 +44,16 @@ struct BedCase {
 
 // The flow sweep at the scene's sizes, then two other sizes at V = 2 m/s.
 const std::vector<BedCase> kCases = {{0.5, 0.006, 0.010}, {1.0, 0.006, 0.010}, {2.0, 0.006, 0.010},
-                                     {3.0, 0.006, 0.010},
-                                     {2.0, 0.005, 0.008}, {2.0, 0.010, 0.014}};
+                                     {3.0, 0.006, 0.010}, {2.0, 0.005, 0.008}, {2.0, 0.010, 0.014}};
+
+// Each case on three deposits of the same sizes: one 300-bead bed's packing moves q* by up to 40%
+// at the same V (docs/study/README.md). The quick run keeps the first.
+constexpr std::uint64_t kSeeds[] = {1, 2, 3};
+
+std::vector<std::uint64_t> seeds(bool quick) {
+  return quick ? std::vector<std::uint64_t>{kSeeds[0]}
+               : std::vector<std::uint64_t>(std::begin(kSeeds), std::end(kSeeds));
+}
 
 int bead_count(const BedCase& c, bool quick) {
   const double ratio = kSceneMeanDiameter_m / c.mean_diameter_m();
@@ -60,13 +72,12 @@ BedMaterial scene_material() {
   return {base.particles.density_kg_m3, base.lattice.thickness_m};
 }
 
-CaseKey case_key(const BedCase& c, bool quick, const BedMaterial& material) {
+CaseKey case_key(const BedCase& c, std::uint64_t seed, bool quick, const BedMaterial& material) {
   CaseKey k(c.mean_diameter_m(), c.velocity_m_s, kBedScene);
-  k.name = fmt::format("bed_d{:g}-{:g}mm_v{:g}", 1e3 * c.min_diameter_m, 1e3 * c.max_diameter_m,
-                       c.velocity_m_s);
-  const double stiffness_N_m =
-      dem::bed_contact_stiffness_N_m(material.particle_density_kg_m3, material.slab_thickness_m,
-                                     c.velocity_m_s);
+  k.name = fmt::format("bed_d{:g}-{:g}mm_v{:g}_s{}", 1e3 * c.min_diameter_m, 1e3 * c.max_diameter_m,
+                       c.velocity_m_s, seed);
+  const double stiffness_N_m = dem::bed_contact_stiffness_N_m(
+      material.particle_density_kg_m3, material.slab_thickness_m, c.velocity_m_s);
   k.scene_overrides = {
       fmt::format("name=dense-bed-d{:g}mm-v{:g}", 1e3 * c.mean_diameter_m(), c.velocity_m_s),
       fmt::format("initial_flow.velocity_m_s={:g}", c.velocity_m_s),
@@ -77,6 +88,7 @@ CaseKey case_key(const BedCase& c, bool quick, const BedMaterial& material) {
       fmt::format("particles.count={}", bead_count(c, quick)),
       fmt::format("particles.bed.min_diameter_m={:g}", c.min_diameter_m),
       fmt::format("particles.bed.max_diameter_m={:g}", c.max_diameter_m),
+      fmt::format("particles.bed.seed={}", seed),
       fmt::format("run.duration_s={:g}", quick ? kQuickDuration_s : kDuration_s),
       fmt::format("output.interval_s={:g}", quick ? 0.005 : 0.01)};
   return k;
@@ -175,52 +187,74 @@ std::string label(const BedCase& c) {
                      1e3 * c.max_diameter_m);
 }
 
+// "mean (min-max)" of the values, or the one value.
+std::string mean_and_range(const std::vector<double>& values, const char* format) {
+  const double mean = std::accumulate(values.begin(), values.end(), 0.0) / values.size();
+  const auto [low, high] = std::minmax_element(values.begin(), values.end());
+  const std::string m = fmt::format(fmt::runtime(format), mean);
+  if (values.size() < 2) return m;
+  return fmt::format("{} ({}-{})", m, fmt::format(fmt::runtime(format), *low),
+                     fmt::format(fmt::runtime(format), *high));
+}
+
 }  // namespace
 
 int dense_bed_study(StudyCases& cases) {
   const bool quick = cases.settings().quick;
-  std::vector<CaseKey> keys;
+  const std::vector<std::uint64_t> bed_seeds = seeds(quick);
+  std::vector<CaseKey> keys;  // case by case, each case's seeds in order
   const BedMaterial material = scene_material();
-  for (const BedCase& c : kCases) keys.push_back(case_key(c, quick, material));
+  for (const BedCase& c : kCases)
+    for (const std::uint64_t seed : bed_seeds) keys.push_back(case_key(c, seed, quick, material));
   const int code = cases.ensure(keys);
 
   const std::string settings =
-      quick ? "> **Quick run**: dx = 2 mm, dt = 2e-5 s, a tenth of the beads, 0.03 s per case — "
-              "for checking the pipeline, not for the numbers."
-            : fmt::format("Base scene `{}` (0.5 m x 0.1 m pipe, dx = 1 mm, dt = 1e-5 s, pump at "
-                          "bulk V, regularized BGK with LES and the mixing-length wall model), "
-                          "{:g} s per case; beds of {} beads of 6-10 mm and as many of the other "
-                          "sizes as keep the same bed height (count x d^2 fixed). Contact "
-                          "stiffness k_n = k_t by the scene's overlap criterion at each case's V "
-                          "(overlaps below 0.5% of d at an impact of 2 V, k = rho_p pi t (2 V)^2 "
-                          "/ (4 beta^2): 8.3e4 N/m at 0.5 m/s, 3.0e6 N/m at 3 m/s; docs/method.md "
-                          "section 10). Rates and the "
-                          "Shields number are means over the second half of each run.",
-                          kBedScene, kDuration_s, kSceneBeads);
+      quick
+          ? "> **Quick run**: dx = 2 mm, dt = 2e-5 s, a tenth of the beads, 0.03 s per case — "
+            "for checking the pipeline, not for the numbers."
+          : fmt::format(
+                "Base scene `{}` (0.5 m x 0.1 m pipe, dx = 1 mm, dt = 1e-5 s, pump at "
+                "bulk V, regularized BGK with LES and the mixing-length wall model), "
+                "{:g} s per case; beds of {} beads of 6-10 mm and as many of the other "
+                "sizes as keep the same bed height (count x d^2 fixed). Contact "
+                "stiffness k_n = k_t by the scene's overlap criterion at each case's V "
+                "(overlaps below 0.5% of d at an impact of 2 V, k = rho_p pi t (2 V)^2 "
+                "/ (4 beta^2): 8.3e4 N/m at 0.5 m/s, 3.0e6 N/m at 3 m/s; docs/method.md "
+                "section 10). Each case runs on {} deposits (bed seeds {}), which "
+                "differ in packing only. Rates and the Shields number are means over "
+                "the second half of each run.",
+                kBedScene, kDuration_s, kSceneBeads, bed_seeds.size(), fmt::join(bed_seeds, ", "));
   Report report(cases, "dense-bed", "Dense beds: transport against the Shields number", settings);
 
-  std::vector<BedResult> results;
+  const std::size_t per_case = bed_seeds.size();
+  std::vector<BedResult> results;  // in the keys' order
   for (const CaseKey& k : keys) results.push_back(read_bed_result(cases, k));
+  const auto result_of = [&](std::size_t case_index, std::size_t seed_index) -> const BedResult& {
+    return results[case_index * per_case + seed_index];
+  };
 
   std::vector<std::vector<std::string>> rows;
   std::vector<double> theta, q_star;
   for (std::size_t n = 0; n < kCases.size(); ++n) {
     const BedCase& c = kCases[n];
-    const BedResult& r = results[n];
-    const double q = einstein(r);
-    rows.push_back({fmt::format("{:g}", c.velocity_m_s),
-                    fmt::format("{:g}-{:g}", 1e3 * c.min_diameter_m, 1e3 * c.max_diameter_m),
-                    fmt::format("{:.2f}", 1e3 * r.median_diameter_m), fmt::format("{}", r.beads),
-                    r.status, r.settled ? "yes" : "no", fmt::format("{:.3f}", r.bed_shear_Pa),
-                    fmt::format("{:.4f}", r.shields), fmt::format("{:.3f}", sliding_shields(r)),
-                    fmt::format("{:.3e}", r.transport_m2_s),
-                    fmt::format("{:.4f}", q), fmt::format("{:.4f}", diag::meyer_peter_mueller(r.shields)),
-                    fmt::format("{:.4f}", diag::wong_parker(r.shields)),
-                    fmt::format("{:.3f}", r.mean_vx_m_s), fmt::format("{:.1f}", 100 * r.saltating_fraction),
-                    fmt::format("{:.3f}", r.porosity)});
-    if (r.status == "completed") {
-      theta.push_back(r.shields);
-      q_star.push_back(q);
+    for (std::size_t s = 0; s < per_case; ++s) {
+      const BedResult& r = result_of(n, s);
+      const double q = einstein(r);
+      rows.push_back(
+          {fmt::format("{:g}", c.velocity_m_s),
+           fmt::format("{:g}-{:g}", 1e3 * c.min_diameter_m, 1e3 * c.max_diameter_m),
+           fmt::format("{}", bed_seeds[s]), fmt::format("{:.2f}", 1e3 * r.median_diameter_m),
+           fmt::format("{}", r.beads), r.status, r.settled ? "yes" : "no",
+           fmt::format("{:.3f}", r.bed_shear_Pa), fmt::format("{:.4f}", r.shields),
+           fmt::format("{:.3f}", sliding_shields(r)), fmt::format("{:.3e}", r.transport_m2_s),
+           fmt::format("{:.4f}", q), fmt::format("{:.4f}", diag::meyer_peter_mueller(r.shields)),
+           fmt::format("{:.4f}", diag::wong_parker(r.shields)),
+           fmt::format("{:.3f}", r.mean_vx_m_s), fmt::format("{:.1f}", 100 * r.saltating_fraction),
+           fmt::format("{:.3f}", r.porosity)});
+      if (r.status == "completed") {
+        theta.push_back(r.shields);
+        q_star.push_back(q);
+      }
     }
   }
   report.paragraph(
@@ -234,9 +268,9 @@ int dense_bed_study(StudyCases& cases) {
       "over a fixed sub-bed does not describe. MPM: Meyer-Peter & Mueller 1948, "
       "q* = 8 (theta - 0.047)^1.5; WP: Wong & Parker 2006, q* = 3.97 (theta - 0.0495)^1.5.");
   report.table("dense_bed.csv",
-               {"V_m_s", "d_mm", "d50_mm", "beads", "status", "settled", "tau_b_Pa", "theta",
-                "theta_slide", "q_s_m2_s", "q_star", "q_star_MPM", "q_star_WP", "bead_vx_m_s",
-                "saltating_pct", "porosity"},
+               {"V_m_s", "d_mm", "seed", "d50_mm", "beads", "status", "settled", "tau_b_Pa",
+                "theta", "theta_slide", "q_s_m2_s", "q_star", "q_star_MPM", "q_star_WP",
+                "bead_vx_m_s", "saltating_pct", "porosity"},
                rows);
 
   if (!theta.empty()) {
@@ -248,42 +282,72 @@ int dense_bed_study(StudyCases& cases) {
       mpm.push_back(diag::meyer_peter_mueller(t));
       wp.push_back(diag::wong_parker(t));
     }
-    report.chart("transport_law.png",
-                 chart_spec("Bed-load rate against the Shields number", "theta", "q*",
-                            {{"pipeflow (2D disks)", theta, q_star, render::ChartSeries::Style::kPoints, {}},
-                             {"Meyer-Peter & Mueller 1948", law_theta, mpm, render::ChartSeries::Style::kLine, {}},
-                             {"Wong & Parker 2006", law_theta, wp, render::ChartSeries::Style::kLine, {}}}));
+    report.chart(
+        "transport_law.png",
+        chart_spec(
+            "Bed-load rate against the Shields number", "theta", "q*",
+            {{"pipeflow (2D disks)", theta, q_star, render::ChartSeries::Style::kPoints, {}},
+             {"Meyer-Peter & Mueller 1948", law_theta, mpm, render::ChartSeries::Style::kLine, {}},
+             {"Wong & Parker 2006", law_theta, wp, render::ChartSeries::Style::kLine, {}}}));
     std::string ratios;
     for (std::size_t n = 0; n < kCases.size(); ++n) {
-      const BedResult& r = results[n];
-      if (r.status != "completed") continue;
-      const double wp_q = diag::wong_parker(r.shields);
-      ratios += fmt::format("- {}: theta = {:.3f} ({:.2f} theta_slide), q* = {:.4f}; {}\n",
-                            label(kCases[n]), r.shields,
-                            sliding_shields(r) > 0 ? r.shields / sliding_shields(r) : 0.0, einstein(r),
-                            wp_q > 0 ? fmt::format("{:.2f} x Wong & Parker, {:.2f} x MPM",
-                                                   einstein(r) / wp_q,
-                                                   einstein(r) / diag::meyer_peter_mueller(r.shields))
-                                     : "below both laws' threshold (they give no transport)");
+      std::vector<double> shields, slide, q, to_wp, to_mpm;
+      for (std::size_t s = 0; s < per_case; ++s) {
+        const BedResult& r = result_of(n, s);
+        if (r.status != "completed") continue;
+        shields.push_back(r.shields);
+        slide.push_back(sliding_shields(r) > 0 ? r.shields / sliding_shields(r) : 0.0);
+        q.push_back(einstein(r));
+        const double wp_q = diag::wong_parker(r.shields);
+        if (wp_q > 0) {
+          to_wp.push_back(einstein(r) / wp_q);
+          to_mpm.push_back(einstein(r) / diag::meyer_peter_mueller(r.shields));
+        }
+      }
+      if (shields.empty()) continue;
+      ratios += fmt::format(
+          "- {}: theta = {} ({} theta_slide), q* = {}; {}\n", label(kCases[n]),
+          mean_and_range(shields, "{:.3f}"), mean_and_range(slide, "{:.2f}"),
+          mean_and_range(q, "{:.4f}"),
+          to_wp.size() == shields.size()
+              ? fmt::format("{} x Wong & Parker, {} x MPM", mean_and_range(to_wp, "{:.2f}"),
+                            mean_and_range(to_mpm, "{:.2f}"))
+              : "below both laws' threshold in some beds (they give no transport)");
     }
-    report.paragraph("Each case against the laws at its own theta:\n\n" + ratios);
+    report.paragraph((per_case > 1 ? fmt::format("Each case against the laws at its own theta, "
+                                                 "the mean over its {} beds (and their range):",
+                                                 per_case)
+                                   : std::string("Each case against the laws at its own theta:")) +
+                     "\n\n" + ratios);
   }
 
   std::vector<render::ChartSeries> profiles;
   for (std::size_t n = 0; n < kCases.size(); ++n) {
-    if (kCases[n].min_diameter_m != kCases.front().min_diameter_m || results[n].profile.empty())
-      continue;
-    render::ChartSeries s{fmt::format("V = {:g} m/s", kCases[n].velocity_m_s), {}, {}, render::ChartSeries::Style::kLinePoints, {}};
-    for (const auto& [height_m, vx] : results[n].profile) {
-      s.x.push_back(vx);
-      s.y.push_back(1e3 * height_m);
+    if (kCases[n].min_diameter_m != kCases.front().min_diameter_m) continue;
+    // The beds' layers share their heights (the same sizes): the mean over the beds per layer.
+    std::map<double, std::pair<double, int>> layers;
+    for (std::size_t s = 0; s < per_case; ++s)
+      for (const auto& [height_m, vx] : result_of(n, s).profile) {
+        layers[height_m].first += vx;
+        ++layers[height_m].second;
+      }
+    if (layers.empty()) continue;
+    render::ChartSeries series{fmt::format("V = {:g} m/s", kCases[n].velocity_m_s),
+                               {},
+                               {},
+                               render::ChartSeries::Style::kLinePoints,
+                               {}};
+    for (const auto& [height_m, sum_n] : layers) {
+      series.x.push_back(sum_n.first / sum_n.second);
+      series.y.push_back(1e3 * height_m);
     }
-    profiles.push_back(s);
+    profiles.push_back(series);
   }
   if (!profiles.empty())
-    report.chart("bed_velocity_profiles.png",
-                 chart_spec("Bead velocity against height, d = 6-10 mm (second half of the run)",
-                            "mean bead v_x (m/s)", "height above the bottom wall (mm)", profiles));
+    report.chart(
+        "bed_velocity_profiles.png",
+        chart_spec("Bead velocity against height, d = 6-10 mm (second half, mean of the beds)",
+                   "mean bead v_x (m/s)", "height above the bottom wall (mm)", profiles));
 
   // The 2D limit: a disk bed packs denser than a sphere bed, and its pores are slits.
   double porosity_sum = 0, smallest_d50 = INFINITY;
@@ -314,18 +378,20 @@ int dense_bed_study(StudyCases& cases) {
         "throats one or two cells wide, which the lattice does not resolve, and through "
         "channels that a 3D bed would connect in a second direction. The seepage through these "
         "beds is therefore the least trustworthy part of the 2D model.",
-        eps, porosity_n, kSpherePorosityLow, kSpherePorosityHigh, ratio, ratio, eps,
-        hydraulic_eps, 1e3 * throat_m, throat_m / results.front().dx_m, 1e3 * results.front().dx_m,
+        eps, porosity_n, kSpherePorosityLow, kSpherePorosityHigh, ratio, ratio, eps, hydraulic_eps,
+        1e3 * throat_m, throat_m / results.front().dx_m, 1e3 * results.front().dx_m,
         kozeny_carman(hydraulic_eps) / kozeny_carman(kSpherePorosityHigh),
         kozeny_carman(hydraulic_eps) / kozeny_carman(kSpherePorosityLow)));
   }
-  std::vector<CaseResult> frames;
+  std::vector<CaseResult> frames;  // each case's first bed
   for (std::size_t n = 0; n < kCases.size(); ++n) {
     CaseResult c;
-    c.last_frame = results[n].last_frame;
+    c.last_frame = result_of(n, 0).last_frame;
     frames.push_back(c);
   }
-  report.stacked("beds_at_the_end.png", frames, "Every case's last frame, in the table's order");
+  report.stacked("beds_at_the_end.png", frames,
+                 fmt::format("Every case's last frame (bed seed {}), in the table's order",
+                             bed_seeds.front()));
   report.finish();
   return code;
 }

@@ -1,6 +1,7 @@
 // `pipeflow study dense-bed` (issue 16): beds of hundreds of beads swept in flow velocity and in
-// mean diameter, with the transport rate against the Shields number beside the bed-load laws of
-// Meyer-Peter & Mueller (1948) and Wong & Parker (2006), and the bed-velocity profiles.
+// mean diameter, each case on three deposits, with the transport rate against the Shields number
+// beside the bed-load laws of Meyer-Peter & Mueller (1948) and Wong & Parker (2006), and the
+// bed-velocity profiles.
 #pragma once
 
 #include "app/study_cases.hpp"
