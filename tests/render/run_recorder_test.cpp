@@ -32,12 +32,23 @@ TestPattern demo_frame(int nx, int ny, double time_s) {
   return pattern;
 }
 
-TEST(RunRecorder, WritesFramesVideoAndVtkData) {
-  const auto dir = testing::scratch_dir() / "recorder";
+// An empty scratch folder of this name.
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = testing::scratch_dir() / name;
   std::filesystem::remove_all(dir);
+  return dir;
+}
+
+RenderOptions picture_of(int width, int height) {
   RenderOptions ro;
-  ro.width = 500;
-  ro.height = 100;
+  ro.width = width;
+  ro.height = height;
+  return ro;
+}
+
+TEST(RunRecorder, WritesFramesVideoAndVtkData) {
+  const auto dir = fresh_dir("recorder");
+  const RenderOptions ro = picture_of(500, 100);
   {
     RunRecorder rec(dir, "demo", ro, VideoOptions{}, true, true);
     for (int n = 0; n < 4; ++n) rec.record(demo_frame(100, 20, 0.02 * n).frame);
@@ -84,11 +95,8 @@ TEST(RunRecorder, UnwritableFolderThrowsWithItsName) {
 // collection's earlier ones: a run stopped after frame 2 (of 0..3, the checkpoint at 2) and
 // resumed writes records 2 and 3 again, and the .pvd lists 0..3 once each, in order.
 TEST(RunRecorder, AResumedRunContinuesTheVtkCollection) {
-  const auto dir = testing::scratch_dir() / "recorder_resumed";
-  std::filesystem::remove_all(dir);
-  RenderOptions ro;
-  ro.width = 200;
-  ro.height = 40;
+  const auto dir = fresh_dir("recorder_resumed");
+  const RenderOptions ro = picture_of(200, 40);
   const auto record = [](RunRecorder& rec, int n) {
     rec.record(demo_frame(50, 10, 0.02 * n).frame);
   };
