@@ -5,10 +5,19 @@
 #include <fmt/ranges.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
 namespace pf::app {
+
+namespace {
+
+std::string number_cell(double value) { return fmt::format("{:.9g}", value); }
+
+}  // namespace
+
+double as_written(double value) { return std::strtod(number_cell(value).c_str(), nullptr); }
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns, bool append)
     : path_(path), columns_(columns.size()) {
@@ -26,7 +35,7 @@ CsvWriter::~CsvWriter() {
 void CsvWriter::row(const std::vector<double>& values) {
   std::string line;
   std::vector<std::string> cells;
-  for (double v : values) cells.push_back(fmt::format("{:.9g}", v));
+  for (double v : values) cells.push_back(number_cell(v));
   line = fmt::format("{}", fmt::join(cells, ","));
   if (values.size() != columns_) throw std::logic_error("CsvWriter: wrong number of columns");
   write_line(line);

@@ -8,6 +8,11 @@
 
 namespace pf::app {
 
+// A number as row() writes it (9 significant digits) and a CSV reader reads it back: what a
+// summary computed from kept rows must use for a resumed run, which reads the first part's rows
+// back from the file, to give the same values as an uninterrupted one.
+double as_written(double value);
+
 class CsvWriter {
  public:
   // `append`: continue an existing file (a resumed run) without a new header.

@@ -147,14 +147,18 @@ int run_command(const RunRequest& request) {
 
   std::unique_ptr<sim::Simulation> simulation;
   try {
-    simulation = std::make_unique<sim::Simulation>(scene.simulation);
+    // A resumed bed is not settled again: the checkpoint holds the settled bed.
+    simulation = std::make_unique<sim::Simulation>(
+        scene.simulation,
+        request.resume ? sim::InitialBed::kForRestore : sim::InitialBed::kSettled);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "error: {}: {}\n", scene.file, e.what());
     return kExitBadInput;
   }
-  // Printed even when quiet: the flow then starts from a bed that is still moving.
+  // Printed even when quiet: the flow then starts from a bed that is still moving (a resumed
+  // run has no settling of its own to report).
   const auto& settling = simulation->bed_settling();
-  if (settling && !settling->at_rest && !request.resume)
+  if (settling && !settling->at_rest)
     fmt::print(stderr,
                "warning: {}: the bed did not come to rest within particles.bed.settle_max_s = {} s "
                "of settling (its fastest bead still moves at {:.3g} m/s, above {:.3g} m/s); the "

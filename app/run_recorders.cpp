@@ -169,6 +169,8 @@ void BedRecorder::record(const sim::Simulation& simulation, const sim::FlowSampl
                              tau_b,
                              shields};
   bed_.row(row);
+  // Kept as bed.csv holds them: a resumed run reads the first part's rows back from it.
+  for (double& value : row) value = as_written(value);
   rows_.push_back(std::move(row));
   for (const diag::VelocityLayer& layer :
        diag::bed_velocity_profile(disks, domain.height_m, 0.5 * largest_diameter_m(disks)))

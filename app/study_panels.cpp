@@ -1,6 +1,8 @@
 // case_frame_at, frame_times and panel_times (see study_panels.hpp).
 #include "app/study_panels.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -9,7 +11,8 @@
 
 namespace pf::app {
 
-std::optional<PanelFrame> case_frame_at(const CaseResult& result, double t_s, std::string label) {
+std::optional<PanelFrame> case_frame_at(const CaseResult& result, double t_s,
+                                        const std::string& case_label) {
   const std::vector<double>& t = result.frame_times_s;
   if (t.empty()) return std::nullopt;
   std::size_t best = 0;
@@ -18,7 +21,7 @@ std::optional<PanelFrame> case_frame_at(const CaseResult& result, double t_s, st
   const std::filesystem::path png = std::filesystem::path(result.folder) / "frames" /
                                     render::RunRecorder::frame_file_name(static_cast<long>(best));
   if (!std::filesystem::exists(png)) return std::nullopt;
-  return PanelFrame{std::move(label), png.string()};
+  return PanelFrame{fmt::format("{}, t = {:.2f} s", case_label, t[best]), png.string()};
 }
 
 std::vector<double> frame_times(const std::vector<double>& sample_times, long samples_per_frame) {

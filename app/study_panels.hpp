@@ -16,9 +16,11 @@ struct PanelFrame {
   std::string png;  // the case's frames/frame_NNNNNN.png
 };
 
-// The case's frame nearest to t_s (frame k at frame_times_s[k]); nullopt when the case has no
-// frames or that frame is not on disk.
-std::optional<PanelFrame> case_frame_at(const CaseResult& result, double t_s, std::string label);
+// The case's frame nearest to t_s (frame k at frame_times_s[k]), labelled "case_label, t = T s"
+// with T that frame's own time (the frame cadence need not divide t_s); nullopt when the case
+// has no frames or that frame is not on disk.
+std::optional<PanelFrame> case_frame_at(const CaseResult& result, double t_s,
+                                        const std::string& case_label);
 
 // The times of a run's frames from those of its samples: every samples_per_frame-th sample from
 // the first (the frame cadence is a whole multiple of the sample cadence, both from step 0).

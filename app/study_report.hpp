@@ -127,13 +127,11 @@ class Report {
                      const std::function<std::string(const CaseResult&)>& case_label) {
     const double end_s = one.times_s.empty() ? 0.0 : one.times_s.back();
     std::vector<std::optional<PanelFrame>> in_time;
-    for (double t : panel_times(end_s, 5))
-      in_time.push_back(case_frame_at(one, t, fmt::format("{}, t = {:.2f} s", one_label, t)));
+    for (double t : panel_times(end_s, 5)) in_time.push_back(case_frame_at(one, t, one_label));
     panels("panels_in_time.png", in_time, "The beads of " + one_label + " at five times");
     std::vector<std::optional<PanelFrame>> at_once;
     for (const CaseResult& r : results)
-      at_once.push_back(case_frame_at(r, end_s / 2, fmt::format("{}, t = {:.2f} s", case_label(r),
-                                                                end_s / 2)));
+      at_once.push_back(case_frame_at(r, end_s / 2, case_label(r)));
     panels("panels_mid_run.png", at_once, "Every case half-way through the run");
   }
   void finish() {

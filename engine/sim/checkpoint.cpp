@@ -20,6 +20,7 @@ namespace {
 using namespace checkpoint_io;
 constexpr Tag kMagic = {'P', 'F', 'C', 'K'};
 constexpr Tag kParticlesTag = {'P', 'A', 'R', 'T'};
+constexpr Tag kBedSettlingTag = {'B', 'E', 'D', 'S'};
 
 // Bytes per stored element (the layout in checkpoint.hpp).
 constexpr std::size_t kDiskBytes = 4 + 17 * 8;
@@ -109,6 +110,13 @@ void write_all(HashingWriter& out, const Simulation& simulation, const Checkpoin
   if (simulation.has_particles()) out.section(kParticlesTag, particles_section(simulation));
   out.section(kSaltationTag, saltation_section(simulation.saltation().records()));
   out.section(kStatisticsTag, statistics_section(simulation.particle_statistics()));
+  if (const auto& settling = simulation.bed_settling()) {
+    ByteBuffer bed;
+    bed.put(settling->settling_time_s);
+    bed.put(settling->max_speed_m_s);
+    bed.put(static_cast<std::uint8_t>(settling->at_rest ? 1 : 0));
+    out.section(kBedSettlingTag, bed.bytes());
+  }
 }
 
 // ---- reading -------------------------------------------------------------------------------
@@ -228,6 +236,13 @@ ParsedCheckpoint parse_checkpoint(const std::string& path, bool meta_only) {
       out.state.particles.saltation = parse_saltation(c);
     } else if (tag == kStatisticsTag) {
       out.state.particles.statistics = parse_statistics(c);
+    } else if (tag == kBedSettlingTag) {
+      BedSettlingReport& bed = out.state.bed_settling.emplace();
+      bed.settling_time_s = c.get<double>();
+      bed.max_speed_m_s = c.get<double>();
+      const auto at_rest = c.get<std::uint8_t>();
+      if (at_rest > 1) c.corrupt("at_rest is neither 0 nor 1");
+      bed.at_rest = at_rest == 1;
     } else {
       c.corrupt("unknown section");
     }

@@ -164,12 +164,11 @@ std::vector<std::string> validate_particles(const SimulationConfig& config) {
   return dem::validate_dem_setup(dem_parameters(config), disks);
 }
 
-Simulation::Simulation(const SimulationConfig& config)
+Simulation::Simulation(const SimulationConfig& config, InitialBed bed_start)
     : config_(config),
       units_(config.lattice.dx_m, config.lattice.dt_s, config.fluid.density_kg_m3,
              config.lattice.thickness_m),
-      fluid_(fluid_cells_x(config),
-             lattice_cells(config.pipe.diameter_m, config.lattice.dx_m),
+      fluid_(fluid_cells_x(config), lattice_cells(config.pipe.diameter_m, config.lattice.dx_m),
              collision_parameters(config, units_), fluid_boundary(config), config.fluid.streaming,
              config.fluid.precision),
       drive_(drive_parameters(config.drive, units_)),
@@ -217,7 +216,10 @@ Simulation::Simulation(const SimulationConfig& config)
     if (const auto message = row_too_long(config)) throw std::invalid_argument(*message);
     if (const auto problems = dem::validate_dem_setup(dem_parameters(config), disks); !problems.empty())
       throw std::invalid_argument(problems.front());
-    if (config.particles.layout == ParticleLayout::kBed) {
+    if (config.particles.layout == ParticleLayout::kBed && bed_start == InitialBed::kForRestore) {
+      dem_.emplace(dem_parameters(config), std::move(disks));
+      awaiting_restore_ = true;
+    } else if (config.particles.layout == ParticleLayout::kBed) {
       // Deposited, then settled under buoyant weight before the flow starts; the run starts
       // from the settled contacts and springs exactly.
       dem::SettledBed settled =
@@ -270,6 +272,10 @@ void Simulation::restore_state(SimulationState state) {
         << " per-row relaxation times for a lattice of " << fluid_.ny() << " rows";
     throw std::invalid_argument(msg.str());
   }
+  const bool bed = config_.particles.layout == ParticleLayout::kBed && dem_;
+  if (bed && !state.bed_settling)
+    throw std::invalid_argument(
+        "restore_state: the state of a bed layout lacks its settling report");
   // Built first: a bad contact history (repeated keys) throws before anything changes.
   std::optional<dem::DemSystem> restored;
   if (dem_) {
@@ -289,6 +295,8 @@ void Simulation::restore_state(SimulationState state) {
   macroscopic_step_ = -1;
   saltation_.restore(std::move(state.particles.saltation));
   statistics_ = std::move(state.particles.statistics);
+  if (bed) bed_settling_ = state.bed_settling;
+  awaiting_restore_ = false;
   if (dem_) {
     dem_ = std::move(restored);
     loads_ = std::move(state.particles.loads);
@@ -325,6 +333,9 @@ void Simulation::advance_particles() {
 }
 
 void Simulation::step() {
+  if (awaiting_restore_)
+    throw std::logic_error(
+        "Simulation::step: a bed built for a restore steps only after restore_state()");
   drive_fluid();
   lbm::FluidStepTotals totals;
   {

@@ -20,6 +20,13 @@
 
 namespace pf::sim {
 
+// How the deposited bed of a `bed` layout settled before the flow started.
+struct BedSettlingReport {
+  double settling_time_s = 0;
+  double max_speed_m_s = 0;  // the fastest disk when the flow started
+  bool at_rest = false;
+};
+
 // Everything that determines the future of a run beyond its configuration: what a checkpoint
 // stores (engine/sim/checkpoint.hpp) and Simulation::restore_state() puts back. The rest of a
 // Simulation (IMB cover map, solid bodies, macroscopic cache, the fluid's next field, DEM
@@ -35,6 +42,16 @@ struct SimulationState {
   double last_bulk_velocity = 0;  // lattice units
   std::vector<double> row_relaxation;  // the fluid's per-row base tau (wall model), ny values
   DiskRunState particles;  // disks only when the run has them (has_particles())
+  // A `bed` layout's: the settling happened once, before step 0, and is not repeated on resume.
+  std::optional<BedSettlingReport> bed_settling;
+};
+
+// How the constructor starts a `bed` layout's particles.
+enum class InitialBed {
+  kSettled,     // deposited and settled in still fluid: a new run
+  kForRestore,  // deposited only (the lattice's bed floor and the saltation base need it), for
+                // restore_state() to replace with a checkpoint's settled bed: a resumed run does
+                // not settle its bed again (seconds for 10^4 beads, up to settle_max_s)
 };
 
 // Flow diagnostics in SI units at one instant.
@@ -61,16 +78,11 @@ struct FlowSample {
   double fluid_vx_at_bead_top_m_s = 0;
 };
 
-// How the deposited bed of a `bed` layout settled before the flow started.
-struct BedSettlingReport {
-  double settling_time_s = 0;
-  double max_speed_m_s = 0;  // the fastest disk when the flow started
-  bool at_rest = false;
-};
-
 class Simulation {
  public:
-  explicit Simulation(const SimulationConfig& config);
+  // With InitialBed::kForRestore, restore_state() must follow before the first step() (which
+  // throws std::logic_error otherwise); other layouts start alike either way.
+  explicit Simulation(const SimulationConfig& config, InitialBed bed = InitialBed::kSettled);
 
   // One LBM step: the ordered phases of docs/method.md section 6.
   void step();
@@ -107,7 +119,8 @@ class Simulation {
   // A restart: replaces the run state by one taken from a Simulation built from the same
   // configuration (checkpoint.hpp reads it from a file), so that stepping on is bit-identical
   // to the uninterrupted run. Throws std::invalid_argument, changing nothing, when the lattice
-  // size or the particle count differs from this run's.
+  // size or the particle count differs from this run's, or when a `bed` layout's state lacks
+  // its settling report.
   void restore_state(SimulationState state);
 
   // Macroscopic fields in lattice units, computed once per step on demand.
@@ -135,6 +148,7 @@ class Simulation {
   std::vector<double> wall_acceleration_bottom_, wall_acceleration_top_;
   std::optional<dem::DemSystem> dem_;
   std::optional<BedSettlingReport> bed_settling_;
+  bool awaiting_restore_ = false;         // a kForRestore bed, not yet restored
   lbm::PowerLawProfile initial_profile_;  // lattice units
   imb::ImbCoupling imb_;
   std::vector<imb::SolidBody> bodies_;

@@ -1,7 +1,7 @@
 // Study figure panels (issue 15): the frame picked for a time is the case's frame nearest to it,
-// a frame missing on disk gives no panel, and a case rendered every n-th sample
-// (output.frame_interval_s, the full study's 0.1 s against 0.02 s samples) still shows the frames
-// of the same times as one rendered at every sample.
+// labelled with its own time, a frame missing on disk gives no panel, and a case rendered every
+// n-th sample (output.frame_interval_s, the full study's 0.1 s against 0.02 s samples) still shows
+// the frames of the same times as one rendered at every sample.
 #include "app/study_panels.hpp"
 
 #include <gtest/gtest.h>
@@ -43,7 +43,8 @@ TEST(StudyPanels, PicksTheFrameNearestToTheTime) {
   const CaseResult r = case_with_frames(dir, 6, 0.02);  // frames at 0, 0.02, ..., 0.10 s
   const auto at = case_frame_at(r, 0.049, "V = 1 m/s");
   ASSERT_TRUE(at.has_value());
-  EXPECT_EQ(at->label, "V = 1 m/s");
+  // Labelled with the time of the frame shown, not the time asked for.
+  EXPECT_EQ(at->label, "V = 1 m/s, t = 0.04 s");
   EXPECT_EQ(fs::path(at->png).filename(), "frame_000002.png");  // 0.04 s, nearer than 0.06 s
   EXPECT_EQ(fs::path(case_frame_at(r, 5.0, "")->png).filename(), "frame_000005.png");
   fs::remove(dir / "frames" / "frame_000003.png");

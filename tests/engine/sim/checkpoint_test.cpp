@@ -239,6 +239,70 @@ TEST_F(CheckpointTest, HalfRunCheckpointRestoreHalfRunIsBitIdentical) {
   expect_same_run(straight, resumed);
 }
 
+// A bed layout of twelve 4-6 mm disks deposited on the floor of the same section.
+SimulationConfig bed_scene() {
+  SimulationConfig c = contact_row_scene();
+  c.gravity_m_s2 = {0.0, -9.81};
+  c.particles.layout = ParticleLayout::kBed;
+  c.particles.count = 12;
+  c.particles.bed.sizes.min_diameter_m = 0.004;
+  c.particles.bed.sizes.max_diameter_m = 0.006;
+  c.particles.contact.normal_stiffness_N_m = 7.5e5;
+  c.particles.contact.tangential_stiffness_N_m = 7.5e5;
+  return c;
+}
+
+// A resumed bed is deposited but not settled again (InitialBed::kForRestore): its disks before
+// the restore are the deposit's, it refuses to step until restored, and after the restore it
+// carries the first run's settling report and continues bit for bit.
+TEST_F(CheckpointTest, AResumedBedIsNotSettledAgainAndContinuesBitIdentical) {
+  const SimulationConfig config = bed_scene();
+  constexpr long kBedSteps = 40;
+  Simulation straight(config);
+  ASSERT_TRUE(straight.bed_settling().has_value());
+  ASSERT_GT(straight.bed_settling()->settling_time_s, 0.0);
+  advance(straight, kBedSteps);
+
+  Simulation first_half(config);
+  advance(first_half, kBedSteps / 2);
+  CheckpointMeta meta;
+  meta.scene_hash = kSceneHash;
+  const std::string file = path("bed.pfck");
+  write_checkpoint(file, first_half, meta);
+
+  Simulation resumed(config, InitialBed::kForRestore);
+  EXPECT_FALSE(resumed.bed_settling().has_value());
+  const std::vector<dem::Disk> deposited = initial_disks(config);
+  ASSERT_EQ(resumed.particles()->disks().size(), deposited.size());
+  for (std::size_t k = 0; k < deposited.size(); ++k)
+    EXPECT_EQ(resumed.particles()->disks()[k].position_m, deposited[k].position_m) << "disk " << k;
+  EXPECT_THROW(resumed.step(), std::logic_error);
+
+  restore_checkpoint(file, resumed, meta);
+  ASSERT_TRUE(resumed.bed_settling().has_value());
+  EXPECT_EQ(bits(resumed.bed_settling()->settling_time_s),
+            bits(straight.bed_settling()->settling_time_s));
+  EXPECT_EQ(bits(resumed.bed_settling()->max_speed_m_s),
+            bits(straight.bed_settling()->max_speed_m_s));
+  EXPECT_EQ(resumed.bed_settling()->at_rest, straight.bed_settling()->at_rest);
+  advance(resumed, kBedSteps / 2);
+  expect_same_run(straight, resumed);
+}
+
+// A bed's state without its settling report (a checkpoint of another layout's run) is refused.
+TEST_F(CheckpointTest, ABedStateWithoutItsSettlingReportIsRefused) {
+  const SimulationConfig config = bed_scene();
+  const Simulation source(config);
+  Simulation target(config, InitialBed::kForRestore);
+  SimulationState state;
+  state.populations.assign(source.fluid().population_count(), 0.0);
+  state.row_relaxation.assign(static_cast<std::size_t>(source.ny()), 0.6);
+  const auto disks = source.particles()->disks();
+  state.particles.bodies.assign(disks.begin(), disks.end());
+  EXPECT_THROW(target.restore_state(state), std::invalid_argument);
+  EXPECT_THROW(target.step(), std::logic_error) << "a refused restore leaves it unrestored";
+}
+
 // The AA lattice holds streamed populations after an odd step count; the
 // checkpoint stores the post-collision state in the pull layout either way,
 // so a run checkpointed there resumes bit for bit, and the pull kernel
