@@ -116,7 +116,8 @@ nlohmann::json scene_to_json(const Scene& s) {
                                                                              : "solid_fraction"},
       {"solid_velocity",
        c.coupling.solid_velocity == imb::SolidVelocity::kCentre ? "centre" : "with_rotation"},
-      {"hydrodynamic_radius_ratio", c.coupling.hydrodynamic_radius_ratio}};
+      {"hydrodynamic_radius_ratio", c.coupling.hydrodynamic_radius_ratio},
+      {"remap_distance_cells", c.coupling.remap_distance}};
   j["gravity_m_s2"] = {c.gravity_m_s2[0], c.gravity_m_s2[1]};
   j["run"] = {{"duration_s", s.run.duration_s}, {"threads", s.run.threads}};
   const OutputSettings& o = s.output;

@@ -235,6 +235,8 @@ void read_coupling(MapReader r, imb::ImbParameters& c) {
       r.choice("solid_velocity", {"centre", "with_rotation"}, static_cast<int>(c.solid_velocity)));
   c.hydrodynamic_radius_ratio = r.number("hydrodynamic_radius_ratio", c.hydrodynamic_radius_ratio,
                                          {0.0, 1.0, true, " of the contact radius"});
+  c.remap_distance =
+      r.number("remap_distance_cells", c.remap_distance, {0.0, 0.5, false, " cells"});
 }
 
 // The live plots, profile inset and labels of issue 15 (render_options.hpp).

@@ -123,11 +123,16 @@ void ImbCoupling::map(std::span<const SolidBody> bodies) {
   cells_changed_.assign(n, kUnmoved);
   // Each moved body is traced on its own (the ring's areas are the cost), in
   // parallel for large sets: the same result for any thread count.
+  const double remap_distance2 = parameters_.remap_distance * parameters_.remap_distance;
 #pragma omp parallel for schedule(dynamic) if (traces_in_parallel(n))
   for (std::size_t b = 0; b < n; ++b) {
     BodyGeometry& g = geometry_[b];
     const SolidBody& body = bodies[b];
-    if (g.mapped && g.x == body.x && g.y == body.y && g.radius == body.radius) continue;
+    if (g.mapped && g.radius == body.radius) {
+      const double dx = body.x - g.x, dy = body.y - g.y;
+      if (dx == 0.0 && dy == 0.0) continue;
+      if (dx * dx + dy * dy < remap_distance2) continue;  // the geometry lags by less than that
+    }
     trace_body(body, traced_[b]);
     const bool same = g.mapped && same_cells(g.covers, traced_[b]);
     cells_changed_[b] = same ? kMovedWithinItsCells : kCellsChanged;
@@ -207,6 +212,19 @@ void ImbCoupling::update_covered_cells() {
   cells_.swap(edited_cells_);
   for (std::size_t k = 0; k < cells_.size(); ++k) slot_of_[cells_[k]] = static_cast<std::uint32_t>(k);
   ++generation_;
+}
+
+std::vector<TracedPosition> ImbCoupling::traced_positions() const {
+  std::vector<TracedPosition> positions;
+  positions.reserve(geometry_.size());
+  for (const BodyGeometry& g : geometry_) positions.push_back({g.x, g.y});
+  return positions;
+}
+
+void ImbCoupling::restore_traces(std::span<const SolidBody> bodies_at_traces,
+                                 lbm::FluidSolver& fluid) {
+  geometry_.clear();  // a new set: every body traced, the covered list rebuilt
+  map(bodies_at_traces, fluid);
 }
 
 void ImbCoupling::refresh_fractions() {

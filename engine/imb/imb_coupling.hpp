@@ -33,6 +33,10 @@ struct ImbParameters {
   // fluid's torque depend on the spin (tests/engine/imb/rotating_disk_test.cpp).
   SolidVelocity solid_velocity = SolidVelocity::kWithRotation;
   double hydrodynamic_radius_ratio = kSphereEquivalentRadiusRatio;  // r_h / R, in (0, 1]
+  // A body keeps the cells and fractions of its last trace until its centre has moved this far
+  // from where it was traced (cells; its solid velocity follows it every step either way).
+  // 0: every move is traced, exactly. A slow bed's beads move a thousandth of a cell a step.
+  double remap_distance = 0.0;
 };
 
 // A rigid disk as the coupling sees it (lattice units: cells, cells/step).
@@ -41,6 +45,12 @@ struct SolidBody {
   double vx = 0, vy = 0;
   double omega = 0;  // counter-clockwise, rad/step
   double radius = 0;
+};
+
+// Where a body's cells and fractions were last traced (lattice units): with remap_distance
+// the map lags the body, and a restart must trace it where the run did.
+struct TracedPosition {
+  double x = 0, y = 0;
 };
 
 // Hydrodynamic force and torque on a body over one step (lattice units).
@@ -76,6 +86,11 @@ class ImbCoupling {
   // surface velocities there), for its next stream_collide(). Call it
   // whenever a body moved or changed its velocity.
   void map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid);
+  // Each body's last traced position, in body order (a checkpoint's), and a restart's map from
+  // them: every body traced afresh at its given position (bodies_at_traces: the bodies with
+  // those positions), as the uninterrupted run last traced it.
+  std::vector<TracedPosition> traced_positions() const;
+  void restore_traces(std::span<const SolidBody> bodies_at_traces, lbm::FluidSolver& fluid);
   // Whether map() traces this many moved bodies on the threads of its own
   // parallel loop (a few bodies are traced faster by one thread).
   static bool traces_in_parallel(std::size_t bodies) { return bodies > kParallelTraceBodies; }

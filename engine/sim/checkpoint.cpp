@@ -21,6 +21,8 @@ using namespace checkpoint_io;
 constexpr Tag kMagic = {'P', 'F', 'C', 'K'};
 constexpr Tag kParticlesTag = {'P', 'A', 'R', 'T'};
 constexpr Tag kBedSettlingTag = {'B', 'E', 'D', 'S'};
+constexpr Tag kTracedPositionsTag = {'T', 'R', 'C', 'E'};
+constexpr std::size_t kTracedPositionBytes = 2 * 8;
 
 // Bytes per stored element (the layout in checkpoint.hpp).
 constexpr std::size_t kDiskBytes = 4 + 17 * 8;
@@ -110,6 +112,16 @@ void write_all(HashingWriter& out, const Simulation& simulation, const Checkpoin
   if (simulation.has_particles()) out.section(kParticlesTag, particles_section(simulation));
   out.section(kSaltationTag, saltation_section(simulation.saltation().records()));
   out.section(kStatisticsTag, statistics_section(simulation.particle_statistics()));
+  if (simulation.has_particles()) {
+    ByteBuffer traced;
+    const std::vector<imb::TracedPosition> positions = simulation.coupling().traced_positions();
+    traced.put(static_cast<std::uint64_t>(positions.size()));
+    for (const imb::TracedPosition& p : positions) {
+      traced.put(p.x);
+      traced.put(p.y);
+    }
+    out.section(kTracedPositionsTag, traced.bytes());
+  }
   if (const auto& settling = simulation.bed_settling()) {
     ByteBuffer bed;
     bed.put(settling->settling_time_s);
@@ -236,6 +248,12 @@ ParsedCheckpoint parse_checkpoint(const std::string& path, bool meta_only) {
       out.state.particles.saltation = parse_saltation(c);
     } else if (tag == kStatisticsTag) {
       out.state.particles.statistics = parse_statistics(c);
+    } else if (tag == kTracedPositionsTag) {
+      out.state.traced_positions.resize(c.get_count(kTracedPositionBytes));
+      for (imb::TracedPosition& p : out.state.traced_positions) {
+        p.x = c.get<double>();
+        p.y = c.get<double>();
+      }
     } else if (tag == kBedSettlingTag) {
       BedSettlingReport& bed = out.state.bed_settling.emplace();
       bed.settling_time_s = c.get<double>();

@@ -14,7 +14,8 @@
 namespace pf::sim {
 
 // The format this pipeflow writes and the only one it reads. Bump it whenever the layout or
-// the meaning of a field changes (a new Disk field, a new section, ...). Version 4 added "BEDS".
+// the meaning of a field changes (a new Disk field, a new section, ...). Version 4 added "TRCE" and
+// "BEDS".
 //
 // Layout (little-endian; doubles as their IEEE-754 bit patterns, so restores are exact):
 //   "PFCK"  u32 format_version
@@ -35,6 +36,8 @@ namespace pf::sim {
 //             u64 n | n x load (f64 fx, fy, torque)
 //     "SALT"  u64 n | n x record (i32 id, u8 saltated, i32 order, f64 first time, f64 max lift)
 //     "STAT"  4 x (u64 n | n x f64): sum_vx, last_vx, times, swarm_vx
+//     "TRCE"  (only with particles) u64 n | n x (f64 x, f64 y): where the IMB last traced each
+//             disk, lattice units (ImbCoupling::traced_positions)
 //     "BEDS"  (only for a bed layout) f64 settling_time_s | f64 max_speed_m_s | u8 at_rest
 //     "END "  length 8: u64 FNV-1a 64 of every byte before this section's tag; nothing after
 //   (the container of checkpoint_container.hpp, shared with the 3D pipe's).

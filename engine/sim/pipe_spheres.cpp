@@ -71,6 +71,10 @@ std::vector<std::string> validate_spheres(const SimulationConfig& config) {
     problems.push_back("geometry pipe3d is periodic along the axis: expected pipe.ends: periodic");
   if (p.layout == ParticleLayout::kBed)
     problems.push_back("particles.layout: bed is 2D only; in pipe3d use bed_row or list");
+  if (config.coupling.remap_distance != 0.0)
+    problems.push_back(
+        "coupling.remap_distance_cells is 2D only (the disks' map); in pipe3d "
+        "leave it out: every sphere is mapped where it is");
   if (const auto message = row_too_long(config)) problems.push_back(*message);
   if (!problems.empty()) return problems;
   const std::vector<dem::Sphere> spheres = initial_spheres(config);

@@ -276,6 +276,13 @@ void Simulation::restore_state(SimulationState state) {
   if (bed && !state.bed_settling)
     throw std::invalid_argument(
         "restore_state: the state of a bed layout lacks its settling report");
+  const bool lagged_map = dem_ && config_.coupling.remap_distance > 0.0;
+  if (lagged_map && state.traced_positions.size() != state.particles.bodies.size()) {
+    std::ostringstream msg;
+    msg << "restore_state: " << state.traced_positions.size() << " traced positions for "
+        << state.particles.bodies.size() << " disks (coupling.remap_distance_cells needs one each)";
+    throw std::invalid_argument(msg.str());
+  }
   // Built first: a bad contact history (repeated keys) throws before anything changes.
   std::optional<dem::DemSystem> restored;
   if (dem_) {
@@ -301,12 +308,27 @@ void Simulation::restore_state(SimulationState state) {
     dem_ = std::move(restored);
     loads_ = std::move(state.particles.loads);
     dem_substeps_ = state.particles.dem_substeps;
+    if (lagged_map) {
+      // Traced where the uninterrupted run last traced them, then mapped as it would be now.
+      update_bodies();
+      std::vector<imb::SolidBody> at_traces = bodies_;
+      for (std::size_t k = 0; k < at_traces.size(); ++k) {
+        at_traces[k].x = state.traced_positions[k].x;
+        at_traces[k].y = state.traced_positions[k].y;
+      }
+      imb_.restore_traces(at_traces, fluid_);
+    }
     map_particles();  // between steps the map is that of the current bodies
   }
 }
 
 void Simulation::map_particles() {
   ScopedPhase timed(timers_, Phase::kMapParticles);
+  update_bodies();
+  imb_.map(bodies_, fluid_);
+}
+
+void Simulation::update_bodies() {
   const auto disks = dem_->disks();
   bodies_.resize(disks.size());
   for (std::size_t k = 0; k < disks.size(); ++k) {
@@ -319,7 +341,6 @@ void Simulation::map_particles() {
     b.omega = d.omega_rad_s * units_.dt_s();  // rad per step
     b.radius = config_.coupling.hydrodynamic_radius_ratio * units_.length_to_lattice(d.radius_m);
   }
-  imb_.map(bodies_, fluid_);
 }
 
 void Simulation::advance_particles() {

@@ -44,6 +44,9 @@ struct SimulationState {
   DiskRunState particles;  // disks only when the run has them (has_particles())
   // A `bed` layout's: the settling happened once, before step 0, and is not repeated on resume.
   std::optional<BedSettlingReport> bed_settling;
+  // Where the IMB last traced each disk (lattice units; ImbCoupling::traced_positions): with
+  // coupling.remap_distance_cells the map lags the disks. Required then, one per disk.
+  std::vector<imb::TracedPosition> traced_positions;
 };
 
 // How the constructor starts a `bed` layout's particles.
@@ -133,6 +136,7 @@ class Simulation {
   void apply_wall_stress();
   double fluid_velocity_at_bead_top();
   void map_particles();
+  void update_bodies();  // bodies_ from the DEM's disks, lattice units
   void advance_particles();
   void check_fluid(const lbm::FluidStepTotals& totals);
   void check_particles();

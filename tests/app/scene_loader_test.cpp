@@ -59,6 +59,18 @@ TEST(SceneLoader, BedSettlingDampingDefaultsToPfcsValueAndStaysBelowOne) {
   EXPECT_NE(p[0].message.find("[0, 0.95]"), std::string::npos) << p[0].message;
 }
 
+TEST(SceneLoader, RemapDistanceDefaultsToTheExactMapAndStaysBelowHalfACell) {
+  EXPECT_DOUBLE_EQ(load_scene_text("name: x\n", "x.yaml").simulation.coupling.remap_distance, 0.0);
+  EXPECT_DOUBLE_EQ(load_scene_text("coupling:\n  remap_distance_cells: 0.05\n", "x.yaml")
+                       .simulation.coupling.remap_distance,
+                   0.05);
+  const auto p = problems_of("coupling:\n  remap_distance_cells: 0.7\n");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].line, 2);
+  EXPECT_EQ(p[0].key_path, "coupling.remap_distance_cells");
+  EXPECT_NE(p[0].message.find("[0, 0.5]"), std::string::npos) << p[0].message;
+}
+
 TEST(SceneLoader, WrongTypeSaysWhatWasExpected) {
   const auto p = problems_of("pipe:\n  length_m: long\n");
   ASSERT_EQ(p.size(), 1u);

@@ -239,6 +239,41 @@ TEST_F(CheckpointTest, HalfRunCheckpointRestoreHalfRunIsBitIdentical) {
   expect_same_run(straight, resumed);
 }
 
+// coupling.remap_distance_cells: the map lags the disks, and a restart traces each disk where
+// the run last traced it (the checkpoint's TRCE section), so it still continues bit for bit.
+TEST_F(CheckpointTest, ALaggedMapResumesBitIdentical) {
+  SimulationConfig config = contact_row_scene();
+  config.gravity_m_s2 = {0.0, -9.81};  // the flow moves the disks about 1e-4 cells a step
+  config.coupling.remap_distance = 2e-3;
+  Simulation straight(config);
+  advance(straight, kSteps);
+  Simulation first_half(config);
+  const auto start = first_half.coupling().traced_positions();
+  advance(first_half, kSteps / 2);
+  // There is a lag to restore: some disk was traced again since the start (a restart that
+  // kept the start's traces would differ), and some disk was last traced away from where it is.
+  const auto traced = first_half.coupling().traced_positions();
+  const auto disks = first_half.particles()->disks();
+  ASSERT_EQ(traced.size(), disks.size());
+  bool retraced = false, lagging = false;
+  for (std::size_t k = 0; k < disks.size(); ++k) {
+    retraced = retraced || traced[k].x != start[k].x;
+    lagging =
+        lagging || traced[k].x != first_half.units().length_to_lattice(disks[k].position_m.x());
+  }
+  EXPECT_TRUE(retraced);
+  EXPECT_TRUE(lagging);
+
+  CheckpointMeta meta;
+  meta.scene_hash = kSceneHash;
+  const std::string file = path("lagged.pfck");
+  write_checkpoint(file, first_half, meta);
+  Simulation resumed(config);
+  restore_checkpoint(file, resumed, meta);
+  advance(resumed, kSteps / 2);
+  expect_same_run(straight, resumed);
+}
+
 // A bed layout of twelve 4-6 mm disks deposited on the floor of the same section.
 SimulationConfig bed_scene() {
   SimulationConfig c = contact_row_scene();

@@ -98,6 +98,10 @@ TEST(PipeSpheres, BadSpheresAreRefusedWithOneMessageEach) {
   bed.particles.layout = ParticleLayout::kBed;
   bed.pipe.ends = PipeEnds::kWalls;
   EXPECT_EQ(validate_spheres(bed).size(), 2u);  // the 2D-only layout and the end walls
+  SimulationConfig lagged = sphere_pipe(0);
+  lagged.coupling.remap_distance = 0.05;
+  ASSERT_EQ(validate_spheres(lagged).size(), 1u);
+  EXPECT_NE(validate_spheres(lagged)[0].find("coupling.remap_distance_cells"), std::string::npos);
   SimulationConfig row = sphere_pipe(0);
   row.particles.count = 10;  // needs 0.012 + 9 x 9 mm
   const auto problems = validate_spheres(row);
