@@ -16,6 +16,7 @@
 
 #include "engine/imb/imb_coupling.hpp"
 #include "engine/lbm/fluid_solver.hpp"
+#include "tests/engine/imb/quiescent_box.hpp"
 
 namespace pf::imb {
 namespace {
@@ -27,12 +28,7 @@ constexpr int kFrom = 500;  // the start-up transient left out of the comparison
 
 // fx on the disk at every step, moving at speed (cells/step) along x from x = 20.3.
 std::vector<double> drag_history(double speed, double remap_distance) {
-  lbm::CollisionParameters p;
-  p.tau0 = 0.8;
-  lbm::FluidSolver fluid(kCells, kCells, p, lbm::BoundaryY::kPeriodic);
-  const std::size_t n = static_cast<std::size_t>(kCells) * kCells;
-  std::vector<double> rho(n, 1.0), zero(n, 0.0);
-  fluid.initialize_equilibrium(rho, zero, zero);
+  lbm::FluidSolver fluid = testing::quiescent_periodic_square(kCells, 0.8);
   ImbParameters ip;
   ip.remap_distance = remap_distance;
   ImbCoupling imb(kCells, kCells, ip, lbm::BoundaryY::kPeriodic);

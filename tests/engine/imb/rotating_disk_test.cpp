@@ -23,6 +23,7 @@
 
 #include "engine/imb/imb_coupling.hpp"
 #include "engine/lbm/fluid_solver.hpp"
+#include "tests/engine/imb/quiescent_box.hpp"
 
 namespace pf::imb {
 namespace {
@@ -32,12 +33,7 @@ constexpr double kRadius = 6.0;
 constexpr double kOmega = 5e-4;  // rad/step: surface speed 3e-3, Re = 0.4
 
 double torque_after(SolidVelocity solid_velocity, int steps) {
-  lbm::CollisionParameters p;
-  p.tau0 = 0.8;
-  lbm::FluidSolver fluid(kCells, kCells, p, lbm::BoundaryY::kPeriodic);
-  const std::size_t n = static_cast<std::size_t>(kCells) * kCells;
-  std::vector<double> rho(n, 1.0), zero(n, 0.0);
-  fluid.initialize_equilibrium(rho, zero, zero);
+  lbm::FluidSolver fluid = testing::quiescent_periodic_square(kCells, 0.8);
   ImbParameters ip;
   ip.solid_velocity = solid_velocity;
   ImbCoupling imb(kCells, kCells, ip, lbm::BoundaryY::kPeriodic);
