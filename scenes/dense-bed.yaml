@@ -59,12 +59,6 @@ contact:
   # 1e-6 m/s within about 20 ms (docs/method.md section 10).
   rolling_model: epsd
   rolling_friction: 0.1
-coupling:
-  # Most of the mapping of a bed goes to beads that moved a thousandth of a cell. Each bead keeps
-  # its cells and fractions until it has moved 0.05 cells: that changes a disk's drag by at most
-  # 0.14% rms, a thirtieth of the exact map's own step-to-step fluctuation (docs/method.md
-  # section 5, tests/engine/imb/remap_distance_test.cpp). 0 traces every move.
-  remap_distance_cells: 0.05
 gravity_m_s2: [0, -9.81]
 run:
   duration_s: 0.5

@@ -1,12 +1,12 @@
 // coupling.remap_distance_cells (ImbParameters::remap_distance, docs/method.md section 5): a body
-// keeps its last trace's cells and fractions until it has moved that far. The check that sets
-// the dense-bed scene's 0.05 cells: a disk of radius 4 cells (an 8 mm bead at dx = 1 mm)
-// translating at a constant speed through a periodic box of fluid, its drag history with the lag
-// against the exact map's, at a bed bead's speeds. The lag is a position error of at most the
-// distance, so the force error grows with it (asserted). The criteria: the mean drag within
-// 1e-4 and the step-by-step force within 0.5% rms of the mean drag, a tenth of the exact run's
-// own step-to-step fluctuation about its 51-step mean (about 4.5%: the box's sound waves and the
-// cell crossings; printed, and asserted above 2%).
+// keeps its last trace's cells and fractions until it has moved that far. The single-disk check:
+// a disk of radius 4 cells (an 8 mm bead at dx = 1 mm) translating at a constant speed through a
+// periodic box of fluid, its drag history with the lag against the exact map's, at a bed bead's
+// speeds. The lag is a position error of at most the distance, so the force error grows with it
+// (asserted). At 0.05 cells: the mean drag within 1e-4 and the step-by-step force within 0.5% rms
+// of the mean drag, a tenth of the exact run's own step-to-step fluctuation about its 51-step
+// mean (about 4.5%: the box's sound waves and the cell crossings; printed, and asserted above
+// 2%). A bed's shear is more sensitive (method.md): this check alone does not license a lag.
 #include <gtest/gtest.h>
 
 #include <algorithm>
