@@ -21,21 +21,21 @@
 namespace pf::imb {
 namespace {
 
-constexpr int kCells = 48;
-constexpr double kRadius = 4.0;
-constexpr int kSteps = 2000;
-constexpr int kFrom = 500;  // the start-up transient left out of the comparison
+constexpr int kBoxCells = 48;
+constexpr double kDiskRadius = 4.0;
+constexpr int kDragSteps = 2000;
+constexpr int kCompareFrom = 500;  // the start-up transient left out of the comparison
 
 // fx on the disk at every step, moving at speed (cells/step) along x from x = 20.3.
 std::vector<double> drag_history(double speed, double remap_distance) {
-  lbm::FluidSolver fluid = testing::quiescent_periodic_square(kCells, 0.8);
+  lbm::FluidSolver fluid = testing::quiescent_periodic_square(kBoxCells, 0.8);
   ImbParameters ip;
   ip.remap_distance = remap_distance;
-  ImbCoupling imb(kCells, kCells, ip, lbm::BoundaryY::kPeriodic);
-  std::vector<SolidBody> body = {{20.3, 24.1, speed, 0.0, 0.0, kRadius}};
+  ImbCoupling imb(kBoxCells, kBoxCells, ip, lbm::BoundaryY::kPeriodic);
+  std::vector<SolidBody> body = {{20.3, 24.1, speed, 0.0, 0.0, kDiskRadius}};
   std::vector<BodyLoad> loads;
   std::vector<double> fx;
-  for (int s = 0; s < kSteps; ++s) {
+  for (int s = 0; s < kDragSteps; ++s) {
     imb.map(body, fluid);
     fluid.stream_collide();
     imb.collide(fluid, body, loads);
@@ -47,18 +47,18 @@ std::vector<double> drag_history(double speed, double remap_distance) {
 }
 
 struct Deviation {
-  double mean_error;  // relative, of the mean drag over [kFrom, kSteps)
+  double mean_error;  // relative, of the mean drag over [kCompareFrom, kDragSteps)
   double rms_error;   // of fx - fx_exact, relative to the exact mean drag
 };
 
 Deviation deviation(const std::vector<double>& exact, const std::vector<double>& lagged) {
   double mean_exact = 0, mean_lagged = 0, square = 0;
-  for (int s = kFrom; s < kSteps; ++s) {
+  for (int s = kCompareFrom; s < kDragSteps; ++s) {
     mean_exact += exact[s];
     mean_lagged += lagged[s];
     square += (lagged[s] - exact[s]) * (lagged[s] - exact[s]);
   }
-  const double count = kSteps - kFrom;
+  const double count = kDragSteps - kCompareFrom;
   return {std::abs(mean_lagged / mean_exact - 1.0),
           std::sqrt(square / count) / std::abs(mean_exact / count)};
 }
@@ -69,7 +69,7 @@ double own_fluctuation(const std::vector<double>& exact) {
   constexpr int kHalf = 25;
   double mean = 0, square = 0;
   int count = 0;
-  for (int s = kFrom; s < kSteps - kHalf; ++s) {
+  for (int s = kCompareFrom; s < kDragSteps - kHalf; ++s) {
     double trend = 0;
     for (int k = s - kHalf; k <= s + kHalf; ++k) trend += exact[k] / (2 * kHalf + 1);
     square += (exact[s] - trend) * (exact[s] - trend);
