@@ -115,7 +115,7 @@ void ImbCoupling::trace_body(const SolidBody& body, std::vector<Cover>& covers) 
     std::stable_sort(covers.begin(), covers.end(), [](const Cover& a, const Cover& b) { return a.cell < b.cell; });
 }
 
-void ImbCoupling::map(std::span<const SolidBody> bodies) {
+bool ImbCoupling::update_geometry(std::span<const SolidBody> bodies) {
   const std::size_t n = bodies.size();
   const bool new_set = geometry_.size() != n;
   if (new_set) geometry_.assign(n, BodyGeometry{});
@@ -148,9 +148,13 @@ void ImbCoupling::map(std::span<const SolidBody> bodies) {
     update_covered_cells();
   } else if (std::find(cells_changed_.begin(), cells_changed_.end(), kMovedWithinItsCells) ==
              cells_changed_.end()) {
-    return;  // nothing moved
+    return false;  // nothing moved
   }
-  refresh_fractions();
+  return true;
+}
+
+void ImbCoupling::map(std::span<const SolidBody> bodies) {
+  if (update_geometry(bodies)) write_cells(bodies, nullptr);
 }
 
 void ImbCoupling::rebuild_covered_cells() {
@@ -170,6 +174,7 @@ void ImbCoupling::rebuild_covered_cells() {
   for (std::size_t k = 0; k < cells_.size(); ++k) slot_of_[cells_[k]] = static_cast<std::uint32_t>(k);
   static_changed_ = false;
   ++generation_;
+  collect_shared_slots();
 }
 
 // A bed's bodies cross cell boundaries a few at a time: only the cells that gained their first
@@ -177,10 +182,11 @@ void ImbCoupling::rebuild_covered_cells() {
 void ImbCoupling::update_covered_cells() {
   entering_.clear();
   leaving_.clear();
+  bool sharing_changed = false;  // a cell gained or lost a second cover
   for (std::size_t b = 0; b < geometry_.size(); ++b) {
     if (cells_changed_[b] != kCellsChanged) continue;
-    for (const Cover& c : traced_[b]) --cover_count_[c.cell];
-    for (const Cover& c : geometry_[b].covers) ++cover_count_[c.cell];
+    for (const Cover& c : traced_[b]) sharing_changed |= --cover_count_[c.cell] == 1;
+    for (const Cover& c : geometry_[b].covers) sharing_changed |= ++cover_count_[c.cell] == 2;
   }
   for (std::size_t b = 0; b < geometry_.size(); ++b) {
     if (cells_changed_[b] != kCellsChanged) continue;
@@ -189,7 +195,15 @@ void ImbCoupling::update_covered_cells() {
     for (const Cover& c : geometry_[b].covers)
       if (slot_of_[c.cell] == kNoSlot) entering_.push_back(c.cell);
   }
-  if (entering_.empty() && leaving_.empty()) return;
+  if (!entering_.empty() || !leaving_.empty()) {
+    renumber_covered_cells();
+    collect_shared_slots();  // slots renumbered
+  } else if (sharing_changed) {
+    collect_shared_slots();
+  }
+}
+
+void ImbCoupling::renumber_covered_cells() {
   sort_unique(entering_);
   sort_unique(leaving_);
   for (const std::uint32_t cell : leaving_) {
@@ -227,62 +241,86 @@ void ImbCoupling::restore_traces(std::span<const SolidBody> bodies_at_traces,
   map(bodies_at_traces, fluid);
 }
 
-void ImbCoupling::refresh_fractions() {
-  for (const std::uint32_t cell : cells_) solid_fraction_[cell] = 0.0;
-  covered_fraction_.assign(cells_.size(), 0.0);
-  const auto add = [this](std::uint32_t cell, double fraction) {
-    solid_fraction_[cell] = std::min(1.0, solid_fraction_[cell] + fraction);
-    covered_fraction_[slot_of_[cell]] += fraction;
-  };
-  for (const std::uint32_t cell : static_cells_) add(cell, 1.0);
-  for (const BodyGeometry& g : geometry_)
-    for (const Cover& c : g.covers) add(c.cell, c.fraction);
+void ImbCoupling::collect_shared_slots() {
+  shared_slots_.clear();
+  for (std::size_t k = 0; k < cells_.size(); ++k)
+    if (cover_count_[cells_[k]] > 1) shared_slots_.push_back(static_cast<std::uint32_t>(k));
 }
 
-void ImbCoupling::map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid) {
-  map(bodies);
-  if (covered_by_ != &fluid || covered_generation_ != generation_ || fluid.covered().size() != cells_.size()) {
-    fluid.set_covered_cells(cells_);
-    covered_by_ = &fluid;
-    covered_generation_ = generation_;
+// One pass over the covers. A cell of one cover (all but a few) takes that cover's fraction and
+// surface velocity as they are; a shared cell sums the static solid and then the bodies in index
+// order, whatever the history of moves, and its velocity is the fraction-weighted mean.
+void ImbCoupling::write_cells(std::span<const SolidBody> bodies, lbm::CoveredCells* fluid_cells) {
+  covered_fraction_.resize(cells_.size());
+  double* const fraction = fluid_cells ? fluid_cells->solid_fraction() : nullptr;
+  double* const velocity_x = fluid_cells ? fluid_cells->solid_velocity_x() : nullptr;
+  double* const velocity_y = fluid_cells ? fluid_cells->solid_velocity_y() : nullptr;
+  for (const std::uint32_t k : shared_slots_) {
+    solid_fraction_[cells_[k]] = 0.0;
+    covered_fraction_[k] = 0.0;
+    if (fluid_cells) velocity_x[k] = velocity_y[k] = 0.0;
   }
-  lbm::CoveredCells& covered = fluid.covered();
-  covered.set_weighting(parameters_.weighting);
-  const std::size_t n = cells_.size();
-  double* const fraction = covered.solid_fraction();
-  for (std::size_t k = 0; k < n; ++k) fraction[k] = solid_fraction_[cells_[k]];
-  // Per cell, the solid velocity is the fraction-weighted mean over the bodies
-  // in it (one body for all but a few cells, whose velocity is the cell's);
-  // the static solid is at rest.
-  double* const velocity_x = covered.solid_velocity_x();
-  double* const velocity_y = covered.solid_velocity_y();
-  std::fill(velocity_x, velocity_x + n, 0.0);
-  std::fill(velocity_y, velocity_y + n, 0.0);
+  for (const std::uint32_t cell : static_cells_) {
+    const std::uint32_t k = slot_of_[cell];
+    if (cover_count_[cell] == 1) {
+      solid_fraction_[cell] = 1.0;
+      covered_fraction_[k] = 1.0;
+      if (fluid_cells) velocity_x[k] = velocity_y[k] = 0.0;  // the static solid is at rest
+    } else {
+      solid_fraction_[cell] = std::min(1.0, solid_fraction_[cell] + 1.0);
+      covered_fraction_[k] += 1.0;
+    }
+  }
   const bool with_rotation = parameters_.solid_velocity == SolidVelocity::kWithRotation;
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
+  for (std::size_t b = 0; b < geometry_.size(); ++b) {
     const SolidBody& body = bodies[b];
     for (const Cover& c : geometry_[b].covers) {
+      const std::uint32_t k = slot(c);
       double vx = body.vx, vy = body.vy;
       if (with_rotation) {
         vx -= body.omega * c.ry;
         vy += body.omega * c.rx;
       }
-      const std::uint32_t k = slot(c);
       if (cover_count_[c.cell] == 1) {
-        velocity_x[k] = vx;
-        velocity_y[k] = vy;
+        solid_fraction_[c.cell] = std::min(1.0, c.fraction);
+        covered_fraction_[k] = c.fraction;
+        if (fluid_cells) {
+          fraction[k] = solid_fraction_[c.cell];
+          velocity_x[k] = vx;
+          velocity_y[k] = vy;
+        }
       } else {
-        velocity_x[k] += c.fraction * vx;
-        velocity_y[k] += c.fraction * vy;
+        solid_fraction_[c.cell] = std::min(1.0, solid_fraction_[c.cell] + c.fraction);
+        covered_fraction_[k] += c.fraction;
+        if (fluid_cells) {
+          velocity_x[k] += c.fraction * vx;
+          velocity_y[k] += c.fraction * vy;
+        }
       }
     }
   }
-  for (std::size_t k = 0; k < n; ++k) {
-    if (cover_count_[cells_[k]] == 1) continue;
+  if (!fluid_cells) return;
+  for (const std::uint32_t cell : static_cells_)
+    if (cover_count_[cell] == 1) fraction[slot_of_[cell]] = 1.0;
+  for (const std::uint32_t k : shared_slots_) {
+    fraction[k] = solid_fraction_[cells_[k]];
     const double inv_covered = 1.0 / covered_fraction_[k];
     velocity_x[k] *= inv_covered;
     velocity_y[k] *= inv_covered;
   }
+}
+
+void ImbCoupling::map(std::span<const SolidBody> bodies, lbm::FluidSolver& fluid) {
+  update_geometry(bodies);
+  if (covered_by_ != &fluid || covered_generation_ != generation_ ||
+      fluid.covered().size() != cells_.size()) {
+    fluid.set_covered_cells(cells_, lbm::CoveredCells::Inputs::kWrittenByCaller);
+    covered_by_ = &fluid;
+    covered_generation_ = generation_;
+  }
+  lbm::CoveredCells& covered = fluid.covered();
+  covered.set_weighting(parameters_.weighting);
+  write_cells(bodies, &covered);
   mapped_motion_.resize(bodies.size());
   for (std::size_t b = 0; b < bodies.size(); ++b)
     mapped_motion_[b] = {bodies[b].vx, bodies[b].vy, bodies[b].omega};

@@ -143,9 +143,16 @@ class ImbCoupling {
   // The covered list after the bodies flagged in cells_changed_ swapped
   // their covers for fresh ones (the old ones in traced_).
   void update_covered_cells();
+  // Traces the moved bodies and edits the covered list; false when nothing moved.
+  bool update_geometry(std::span<const SolidBody> bodies);
+  // The slots' numbering after cells entered or left the list (entering_, leaving_).
+  void renumber_covered_cells();
+  // The slots of the cells with more than one cover, after the covers changed.
+  void collect_shared_slots();
   // Each covered cell's fractions, summed over the static solid and then the
-  // bodies in index order (the same sums for any history of moves).
-  void refresh_fractions();
+  // bodies in index order (the same sums for any history of moves), and, given
+  // the fluid's covered cells, their solid fractions and velocities.
+  void write_cells(std::span<const SolidBody> bodies, lbm::CoveredCells* fluid_cells);
   // A cover's slot in cells_.
   std::uint32_t slot(const Cover& cover) const { return slot_of_[cover.cell]; }
 
@@ -162,6 +169,7 @@ class ImbCoupling {
   // Per covered cell (slot).
   std::vector<std::uint32_t> cells_;         // the covered cells, increasing
   std::vector<double> covered_fraction_;     // the covers' fractions summed, unclipped
+  std::vector<std::uint32_t> shared_slots_;  // slots of cells with more than one cover
   std::size_t generation_ = 0;               // bumps whenever cells_ changes
   // Scratch of map().
   std::vector<std::vector<Cover>> traced_;   // each body's fresh covers, then its old ones

@@ -5,7 +5,7 @@
 
 namespace pf::lbm {
 
-void CoveredCells::assign(int nx, int ny, std::span<const std::uint32_t> cells) {
+void CoveredCells::assign(int nx, int ny, std::span<const std::uint32_t> cells, Inputs inputs) {
   cells_.assign(cells.begin(), cells.end());
   runs_.clear();
   row_first_run_.assign(static_cast<std::size_t>(ny) + 1, 0);
@@ -29,8 +29,15 @@ void CoveredCells::assign(int nx, int ny, std::span<const std::uint32_t> cells) 
     }
   }
   for (; row < ny; ++row) row_first_run_[row + 1] = runs_.size();
-  for (std::vector<double>* v : {&solid_fraction_, &solid_velocity_x_, &solid_velocity_y_, &gained_x_, &gained_y_})
-    v->assign(cells_.size(), 0.0);
+  // A bed's coupling re-lays its cells every step and then writes every input: zeroing them
+  // first was a tenth of its map (2026-12-18). The kernel writes every output.
+  for (std::vector<double>* v : {&solid_fraction_, &solid_velocity_x_, &solid_velocity_y_}) {
+    if (inputs == Inputs::kZeroed)
+      v->assign(cells_.size(), 0.0);
+    else
+      v->resize(cells_.size());
+  }
+  for (std::vector<double>* v : {&gained_x_, &gained_y_}) v->resize(cells_.size());
 }
 
 }  // namespace pf::lbm

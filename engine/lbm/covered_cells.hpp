@@ -36,9 +36,14 @@ class CoveredCells {
     std::size_t first_slot;
   };
 
-  // Cells as y * nx + x, strictly increasing: slot k is cells[k]. Every
-  // slot starts with solid fraction 0 (plain fluid) and solid velocity 0.
-  void assign(int nx, int ny, std::span<const std::uint32_t> cells);
+  // What assign() leaves in the slots' inputs (solid fraction and velocity).
+  enum class Inputs {
+    kZeroed,          // plain fluid at rest: fraction 0, velocity 0
+    kWrittenByCaller  // unspecified: the caller writes every slot's before the next step
+  };
+  // Cells as y * nx + x, strictly increasing: slot k is cells[k].
+  void assign(int nx, int ny, std::span<const std::uint32_t> cells,
+              Inputs inputs = Inputs::kZeroed);
 
   std::size_t size() const { return cells_.size(); }
   std::span<const std::uint32_t> cells() const { return cells_; }

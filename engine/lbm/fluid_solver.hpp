@@ -45,9 +45,13 @@ class FluidSolver {
 
   // Cells (y * nx + x, increasing) that every following stream_collide()
   // collides as partially saturated cells, until the next call: covered()
-  // holds their solid fractions and velocities (all 0 after this call, which
-  // a coupling then sets) and the momentum their solid term gave the fluid.
-  void set_covered_cells(std::span<const std::uint32_t> cells) { covered_.assign(nx(), ny(), cells); }
+  // holds their solid fractions and velocities (all 0 after this call unless
+  // inputs says the caller writes them all, as a coupling does) and the
+  // momentum their solid term gave the fluid.
+  void set_covered_cells(std::span<const std::uint32_t> cells,
+                         CoveredCells::Inputs inputs = CoveredCells::Inputs::kZeroed) {
+    covered_.assign(nx(), ny(), cells, inputs);
+  }
   CoveredCells& covered() { return covered_; }
   const CoveredCells& covered() const { return covered_; }
 

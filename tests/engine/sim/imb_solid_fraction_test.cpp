@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -185,6 +186,47 @@ TEST(ImbSolidFraction, EditedBedGivesAFreshMapsLoadsBitForBit) {
     ASSERT_EQ(a.post_collision_populations(), b.post_collision_populations()) << "move " << move;
     fluid = a;  // the next move starts from this step's flow
   }
+}
+
+TEST(ImbSolidFraction, TheMapWritesEveryCoveredCellsInputs) {
+  // The coupling re-lays the fluid's covered cells without zeroing their inputs
+  // (CoveredCells::Inputs::kWrittenByCaller) and must then write each one: a fluid whose slots
+  // hold NaN beforehand gets the same fractions and solid velocities as a fresh one. Cells of
+  // one body, of two (the touching disks) and of the static solid, alone and under a disk.
+  const int nx = 40, ny = 20;
+  lbm::CollisionParameters p;
+  p.tau0 = 0.7;
+  std::vector<std::uint32_t> wall;
+  for (int y = 0; y < ny; ++y) wall.push_back(static_cast<std::uint32_t>(y * nx + 30));
+  const std::vector<SolidBody> bodies = {{10.3, 6.2, 0.01, -0.002, 0.003, 4.1},
+                                         {18.4, 6.9, -0.004, 0.001, -0.002, 4.2},
+                                         {29.6, 12.3, 0.002, 0.003, 0.001, 3.3}};
+  const auto mapped = [&](bool poisoned) {
+    lbm::FluidSolver fluid(nx, ny, p, lbm::BoundaryY::kWalls);
+    if (poisoned) {
+      std::vector<std::uint32_t> all(static_cast<std::size_t>(nx) * ny);
+      for (std::size_t c = 0; c < all.size(); ++c) all[c] = static_cast<std::uint32_t>(c);
+      fluid.set_covered_cells(all);
+      lbm::CoveredCells& covered = fluid.covered();
+      for (double* v :
+           {covered.solid_fraction(), covered.solid_velocity_x(), covered.solid_velocity_y()})
+        std::fill(v, v + all.size(), std::numeric_limits<double>::quiet_NaN());
+    }
+    ImbCoupling imb(nx, ny, ImbParameters{}, lbm::BoundaryY::kWalls);
+    imb.set_static_solid(wall);
+    imb.map(bodies, fluid);
+    const lbm::CoveredCells& covered = fluid.covered();
+    const std::size_t n = covered.size();
+    return std::vector<std::vector<double>>{
+        {covered.solid_fraction(), covered.solid_fraction() + n},
+        {covered.solid_velocity_x(), covered.solid_velocity_x() + n},
+        {covered.solid_velocity_y(), covered.solid_velocity_y() + n}};
+  };
+  const auto fresh = mapped(false), poisoned = mapped(true);
+  ASSERT_GT(fresh[0].size(), 100u);
+  for (std::size_t field = 0; field < fresh.size(); ++field)
+    for (std::size_t k = 0; k < fresh[field].size(); ++k)
+      ASSERT_EQ(poisoned[field][k], fresh[field][k]) << "field " << field << " slot " << k;
 }
 
 }  // namespace
