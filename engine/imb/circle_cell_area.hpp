@@ -2,6 +2,9 @@
 // docs/method.md section 5).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 namespace pf::imb {
 
 // Area of the disk of radius r centred at (cx, cy) inside [x0, x1] x [y0, y1].
@@ -43,5 +46,53 @@ class CircleQuadrants {
   double r_;
   double integral_at_minus_r_;
 };
+
+// Inline: a bed evaluates tens of corners a ring and hundreds of rings a step.
+namespace circle_detail {
+
+// Integral of the chord 2h over [a, b] from the antiderivative at both ends.
+inline double chord(double a, double b, double integral_a, double integral_b) {
+  return b > a ? 2.0 * (integral_b - integral_a) : 0.0;
+}
+
+}  // namespace circle_detail
+
+// Integral over X (within [-r, r], X <= x) of the chord height inside Y <= y:
+// 2h where h <= y (the whole chord is below), y + h where |y| < h, 0 where h <= -y.
+inline double CircleQuadrants::quadrant(const VerticalLine& x, const HorizontalLine& y) const {
+  const double xc = x.x_clamped;
+  if (y.y <= -r_ || xc <= -r_) return 0.0;
+  if (y.y >= r_) return circle_detail::chord(-r_, xc, integral_at_minus_r_, x.integral);
+  const double a = y.half_width;  // where h(X) = |y|
+  const double lo = -a;
+  const bool x_inside = xc < a;
+  const double hi = x_inside ? xc : a;
+  // Middle band |X| <= a: integrand y + h.
+  double area = 0.0;
+  if (hi > lo)
+    area += y.y * (hi - lo) + 0.5 * circle_detail::chord(lo, hi, y.integral_minus,
+                                                         x_inside ? x.integral : y.integral_plus);
+  if (y.y > 0) {
+    // Outer bands |X| > a, where the whole chord lies below y.
+    const bool x_left = xc < -a;
+    area += circle_detail::chord(-r_, x_left ? xc : -a, integral_at_minus_r_,
+                                 x_left ? x.integral : y.integral_minus);
+    if (xc > a) area += circle_detail::chord(a, xc, y.integral_plus, x.integral);
+  }
+  return area;
+}
+
+inline double CircleQuadrants::rectangle(const VerticalLine& x0, const VerticalLine& x1,
+                                         const HorizontalLine& y0, const HorizontalLine& y1,
+                                         double cell_area) const {
+  return rectangle(quadrant(x0, y0), quadrant(x1, y0), quadrant(x0, y1), quadrant(x1, y1),
+                   cell_area);
+}
+
+inline double CircleQuadrants::rectangle(double q00, double q10, double q01, double q11,
+                                         double cell_area) {
+  const double area = q11 - q01 - q10 + q00;
+  return std::clamp(area, 0.0, cell_area);
+}
 
 }  // namespace pf::imb

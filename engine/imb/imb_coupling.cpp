@@ -124,7 +124,7 @@ bool ImbCoupling::update_geometry(std::span<const SolidBody> bodies) {
   // Each moved body is traced on its own (the ring's areas are the cost), in
   // parallel for large sets: the same result for any thread count.
   const double remap_distance2 = parameters_.remap_distance * parameters_.remap_distance;
-#pragma omp parallel for schedule(dynamic) if (traces_in_parallel(n))
+#pragma omp parallel for schedule(static) if (traces_in_parallel(n))
   for (std::size_t b = 0; b < n; ++b) {
     BodyGeometry& g = geometry_[b];
     const SolidBody& body = bodies[b];
