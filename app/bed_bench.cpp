@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 
@@ -30,7 +31,6 @@ struct TimedSteps {
 };
 
 TimedSteps time_steps(sim::Simulation& simulation, long steps) {
-  simulation.step();  // the first step maps every bead from scratch
   const auto phases_before = phase_seconds(simulation);
   const double start = perf::process_cpu_seconds();
   for (long s = 0; s < steps; ++s) simulation.step();
@@ -40,6 +40,29 @@ TimedSteps time_steps(sim::Simulation& simulation, long steps) {
   for (std::size_t p = 0; p < timed.phase_s.size(); ++p)
     timed.phase_s[p] = phases_after[p] - phases_before[p];
   return timed;
+}
+
+// The bed and the same lattice without beads, timed in alternating rounds, each keeping its
+// best round: on a shared machine whose speed swings by a third within minutes (2026-12-18), two
+// measurements taken one after the other compared different machines.
+constexpr long kRounds = 4;
+
+struct BestOfRounds {
+  TimedSteps coupled, fluid_only;
+};
+
+BestOfRounds time_in_rounds(sim::Simulation& coupled, sim::Simulation& fluid_only, long steps) {
+  coupled.step();  // the first step maps every bead from scratch
+  fluid_only.step();
+  BestOfRounds best;
+  const long per_round = std::max(1L, steps / kRounds);
+  for (long round = 0; round < kRounds; ++round) {
+    const TimedSteps c = time_steps(coupled, per_round);
+    const TimedSteps f = time_steps(fluid_only, per_round);
+    if (round == 0 || c.cpu_s_per_step < best.coupled.cpu_s_per_step) best.coupled = c;
+    if (round == 0 || f.cpu_s_per_step < best.fluid_only.cpu_s_per_step) best.fluid_only = f;
+  }
+  return best;
 }
 
 }  // namespace
@@ -59,16 +82,15 @@ nlohmann::json bench_bed(const std::string& scene_path, int beads, long steps) {
   const double placement_start = perf::process_cpu_seconds();
   sim::Simulation coupled(config);
   const double placement_s = perf::process_cpu_seconds() - placement_start;
-  const TimedSteps coupled_steps = time_steps(coupled, steps);
-  const double coupled_s = coupled_steps.cpu_s_per_step;
+  sim::Simulation fluid_only(without_particles(config));
+  const BestOfRounds best = time_in_rounds(coupled, fluid_only, steps);
+  const double coupled_s = best.coupled.cpu_s_per_step;
+  const double fluid_s = best.fluid_only.cpu_s_per_step;
   nlohmann::json shares;
   double timed = 0;
-  for (double seconds : coupled_steps.phase_s) timed += seconds;
+  for (double seconds : best.coupled.phase_s) timed += seconds;
   for (int p = 0; p < static_cast<int>(sim::Phase::kCount); ++p)
-    shares[std::string(sim::kPhaseNames[p])] = coupled_steps.phase_s[p] / timed;
-
-  sim::Simulation fluid_only(without_particles(config));
-  const double fluid_s = time_steps(fluid_only, steps).cpu_s_per_step;
+    shares[std::string(sim::kPhaseNames[p])] = best.coupled.phase_s[p] / timed;
 
   return {{"kernel", "dense_bed"},
           {"scene", scene.name},
@@ -84,6 +106,7 @@ nlohmann::json bench_bed(const std::string& scene_path, int beads, long steps) {
           {"fluid_only_cpu_ms_per_step", 1e3 * fluid_s},
           {"cost_over_fluid_only", coupled_s / fluid_s},
           {"particle_cpu_us_per_bead_step", 1e6 * (coupled_s - fluid_s) / beads},
+          {"rounds", kRounds},
           {"phase_share", shares}};
 }
 

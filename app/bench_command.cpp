@@ -188,10 +188,12 @@ nlohmann::json bench_beds(const BenchRequest& request) {
     std::fflush(stdout);
   }
   if (!request.json)
-    fmt::print("dense beds: {} scaled in bead count with the pipe's length (bed height fixed), one "
-               "thread, CPU time; placement = deposition and DEM settling; ratio = coupled step "
-               "over the same lattice without beads.\n\n",
-               request.bed_scene);
+    fmt::print(
+        "dense beds: {} scaled in bead count with the pipe's length (bed height fixed), one "
+        "thread, CPU time, the best of 4 alternating rounds of --bed-steps / 4 steps each; "
+        "placement = deposition and DEM settling; ratio = coupled step over the same "
+        "lattice without beads.\n\n",
+        request.bed_scene);
   return rows;
 }
 

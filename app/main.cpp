@@ -108,7 +108,10 @@ int run_cli(int argc, char** argv) {
                         "e.g. 50 300 3000)");
   bench_cmd->add_option("--bed-scene", bench.bed_scene, "Scene with a bed layout for --bed-beads")
       ->capture_default_str();
-  bench_cmd->add_option("--bed-steps", bench.bed_steps, "Steps timed per bed")->capture_default_str();
+  bench_cmd
+      ->add_option("--bed-steps", bench.bed_steps,
+                   "Steps timed per bed and per bead-free lattice, in 4 alternating rounds")
+      ->capture_default_str();
 
   std::string compare_a, compare_b, compare_diff;
   double compare_tolerance = 1e-3;

@@ -45,6 +45,7 @@ TEST(CliBench, BedBeadsScaleThePipeAndCompareWithTheFluidOnlyStep) {
   EXPECT_EQ(beds[0]["ny"], beds[1]["ny"]);
   for (const auto& bed : beds) {
     EXPECT_GT(bed["cost_over_fluid_only"].get<double>(), 1.0) << bed.dump();
+    EXPECT_EQ(bed["rounds"], 4) << bed.dump();  // alternating rounds, each side's best kept
     double shares = 0;
     for (const auto& [phase, share] : bed["phase_share"].items()) shares += share.get<double>();
     EXPECT_NEAR(shares, 1.0, 1e-9);
