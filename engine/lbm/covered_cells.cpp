@@ -14,19 +14,25 @@ void CoveredCells::assign(int nx, int ny, std::span<const std::uint32_t> cells, 
   std::uint32_t row_begin = 0;
   const std::uint32_t row_width = static_cast<std::uint32_t>(nx);
   const std::uint32_t lattice_end = row_width * static_cast<std::uint32_t>(ny);
+  // The row's last run ends at run_end (-1: none yet), kept in a register rather than read back
+  // from runs_ and row_first_run_ each cell.
+  int run_end = -1;
   for (std::size_t k = 0; k < cells_.size(); ++k) {
     const std::uint32_t cell = cells_[k];
     if (k > 0 && cell <= cells_[k - 1])
       throw std::invalid_argument("CoveredCells: cells must be strictly increasing");
     if (cell >= lattice_end) throw std::invalid_argument("CoveredCells: cell outside the lattice");
-    for (; cell >= row_begin + row_width; row_begin += row_width) row_first_run_[++row] = runs_.size();
+    for (; cell >= row_begin + row_width; row_begin += row_width) {
+      row_first_run_[++row] = runs_.size();
+      run_end = -1;
+    }
     const int x = static_cast<int>(cell - row_begin);
-    const bool extends = row_first_run_[row] < runs_.size() && runs_.back().x_end == x;
-    if (extends) {
+    if (x == run_end) {
       ++runs_.back().x_end;
     } else {
       runs_.push_back({x, x + 1, k});
     }
+    run_end = x + 1;
   }
   for (; row < ny; ++row) row_first_run_[row + 1] = runs_.size();
   // A bed's coupling re-lays its cells every step and then writes every input: zeroing them
