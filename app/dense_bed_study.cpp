@@ -90,7 +90,9 @@ CaseKey case_key(const BedCase& c, std::uint64_t seed, bool quick, const BedMate
       fmt::format("particles.bed.max_diameter_m={:g}", c.max_diameter_m),
       fmt::format("particles.bed.seed={}", seed),
       fmt::format("run.duration_s={:g}", quick ? kQuickDuration_s : kDuration_s),
-      fmt::format("output.interval_s={:g}", quick ? 0.005 : 0.01)};
+      fmt::format("output.interval_s={:g}", quick ? 0.005 : 0.01),
+      // The report shows each case's last frame only: the first and the last are rendered.
+      fmt::format("output.frame_interval_s={:g}", quick ? kQuickDuration_s : kDuration_s)};
   return k;
 }
 
