@@ -35,15 +35,14 @@ void CoveredCells::assign(int nx, int ny, std::span<const std::uint32_t> cells, 
     run_end = x + 1;
   }
   for (; row < ny; ++row) row_first_run_[row + 1] = runs_.size();
-  // A bed's coupling re-lays its cells every step and then writes every input: zeroing them
-  // first was a tenth of its map (2026-12-18). The kernel writes every output.
-  for (std::vector<double>* v : {&solid_fraction_, &solid_velocity_x_, &solid_velocity_y_}) {
+  // A bed's coupling re-lays its cells every step and then writes every input, and the next
+  // stream_collide() every output: zeroing them first was a tenth of its map (2026-12-18).
+  for (std::vector<double>* v : {&solid_fraction_, &solid_velocity_x_, &solid_velocity_y_, &gained_x_, &gained_y_}) {
     if (inputs == Inputs::kZeroed)
       v->assign(cells_.size(), 0.0);
     else
       v->resize(cells_.size());
   }
-  for (std::vector<double>* v : {&gained_x_, &gained_y_}) v->resize(cells_.size());
 }
 
 }  // namespace pf::lbm

@@ -36,10 +36,12 @@ class CoveredCells {
     std::size_t first_slot;
   };
 
-  // What assign() leaves in the slots' inputs (solid fraction and velocity).
+  // What assign() leaves in the slots (inputs: solid fraction and velocity; outputs: the
+  // momentum gained).
   enum class Inputs {
-    kZeroed,          // plain fluid at rest: fraction 0, velocity 0
-    kWrittenByCaller  // unspecified: the caller writes every slot's before the next step
+    kZeroed,          // plain fluid at rest, nothing gained: every value 0
+    kWrittenByCaller  // unspecified: the caller writes every input before the next step, whose
+                      // stream_collide() writes every output
   };
   // Cells as y * nx + x, strictly increasing: slot k is cells[k].
   void assign(int nx, int ny, std::span<const std::uint32_t> cells,
