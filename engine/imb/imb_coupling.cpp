@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/imb/circle_cell_area.hpp"
+#include "engine/lbm/streaming.hpp"
 
 namespace pf::imb {
 
@@ -65,8 +66,12 @@ void ImbCoupling::trace_body(const SolidBody& body, std::vector<Cover>& covers) 
   covers.clear();
   const int i0 = static_cast<int>(std::floor(body.x - body.radius));
   const int i1 = static_cast<int>(std::floor(body.x + body.radius));
-  const int j0 = std::max(0, static_cast<int>(std::floor(body.y - body.radius)));
-  const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor(body.y + body.radius)));
+  // Walls clip a body at the bottom and top rows; a lattice periodic in y wraps it, as x does.
+  const bool periodic_y = !lbm::has_walls(boundary_);
+  const int j0_unclipped = static_cast<int>(std::floor(body.y - body.radius));
+  const int j1_unclipped = static_cast<int>(std::floor(body.y + body.radius));
+  const int j0 = periodic_y ? j0_unclipped : std::max(0, j0_unclipped);
+  const int j1 = periodic_y ? j1_unclipped : std::min(ny_ - 1, j1_unclipped);
   if (j1 < j0) return;
   const CircleQuadrants quadrants(body.radius);
   // The calling thread's grid lines and the quadrant areas at the grid's
@@ -94,6 +99,7 @@ void ImbCoupling::trace_body(const SolidBody& body, std::vector<Cover>& covers) 
   const int first_column = ((i0 % nx_) + nx_) % nx_;
   for (int j = j0; j <= j1; ++j) {
     const IntervalReach row = interval_reach(j, body.y);
+    const int wrapped_row = periodic_y ? ((j % ny_) + ny_) % ny_ : j;
     int wrapped = first_column;
     for (int i = i0; i <= i1; ++i, wrapped = wrapped + 1 == nx_ ? 0 : wrapped + 1) {
       const IntervalReach& column = column_reach[i - i0];
@@ -106,12 +112,12 @@ void ImbCoupling::trace_body(const SolidBody& body, std::vector<Cover>& covers) 
               : CircleQuadrants::rectangle(corner(ci, cj), corner(ci + 1, cj), corner(ci, cj + 1),
                                            corner(ci + 1, cj + 1), 1.0);
       if (area <= 0.0) continue;
-      const std::uint32_t cell = static_cast<std::uint32_t>(j) * nx_ + wrapped;
+      const std::uint32_t cell = static_cast<std::uint32_t>(wrapped_row) * nx_ + wrapped;
       covers.push_back({cell, area, i + 0.5 - body.x, j + 0.5 - body.y});
     }
   }
-  // Across the periodic seam a row's wrapped cells come out of order.
-  if (i0 < 0 || i1 >= nx_)
+  // Across a periodic seam the wrapped cells come out of order.
+  if (i0 < 0 || i1 >= nx_ || j0 < 0 || j1 >= ny_)
     std::stable_sort(covers.begin(), covers.end(), [](const Cover& a, const Cover& b) { return a.cell < b.cell; });
 }
 

@@ -67,6 +67,21 @@ TEST(ImbSolidFraction, DiskStraddlingThePeriodicSeam) {
   }
 }
 
+TEST(ImbSolidFraction, DiskStraddlingTheSeamOfALatticePeriodicInY) {
+  // A lattice periodic in y (the tests' quiescent boxes) wraps a body across its bottom and top
+  // rows as it does across x = 0: the whole area is mapped, none of it clipped as by a wall.
+  const double r = 6.3;
+  for (double y : {0.0, 1.7, 39.2, 20.5}) {
+    const std::vector<SolidBody> body = {{30.4, y, 0, 0, 0, r}};
+    expect_area("disk across the y seam", mapped_area(60, 40, lbm::BoundaryY::kPeriodic, body),
+                std::numbers::pi * r * r);
+  }
+  // And across both seams at once.
+  const std::vector<SolidBody> corner = {{59.5, 0.3, 0, 0, 0, r}};
+  expect_area("disk across both seams", mapped_area(60, 40, lbm::BoundaryY::kPeriodic, corner),
+              std::numbers::pi * r * r);
+}
+
 TEST(ImbSolidFraction, DiskTouchingOrCutByTheBottomWall) {
   const double r = 10.0;
   // d = r: resting on the wall (the study's initial bed); d < r: overlapping
