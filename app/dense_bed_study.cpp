@@ -78,6 +78,7 @@ CaseKey case_key(const BedCase& c, std::uint64_t seed, bool quick, const BedMate
                        c.velocity_m_s, seed);
   const double stiffness_N_m = dem::bed_contact_stiffness_N_m(
       material.particle_density_kg_m3, material.slab_thickness_m, c.velocity_m_s);
+  const double duration_s = quick ? kQuickDuration_s : kDuration_s;
   k.scene_overrides = {
       fmt::format("name=dense-bed-d{:g}mm-v{:g}", 1e3 * c.mean_diameter_m(), c.velocity_m_s),
       fmt::format("initial_flow.velocity_m_s={:g}", c.velocity_m_s),
@@ -88,11 +89,10 @@ CaseKey case_key(const BedCase& c, std::uint64_t seed, bool quick, const BedMate
       fmt::format("particles.count={}", bead_count(c, quick)),
       fmt::format("particles.bed.min_diameter_m={:g}", c.min_diameter_m),
       fmt::format("particles.bed.max_diameter_m={:g}", c.max_diameter_m),
-      fmt::format("particles.bed.seed={}", seed),
-      fmt::format("run.duration_s={:g}", quick ? kQuickDuration_s : kDuration_s),
+      fmt::format("particles.bed.seed={}", seed), fmt::format("run.duration_s={:g}", duration_s),
       fmt::format("output.interval_s={:g}", quick ? 0.005 : 0.01),
       // The report shows each case's last frame only: the first and the last are rendered.
-      fmt::format("output.frame_interval_s={:g}", quick ? kQuickDuration_s : kDuration_s)};
+      fmt::format("output.frame_interval_s={:g}", duration_s)};
   return k;
 }
 

@@ -271,7 +271,10 @@ void ImbCoupling::write_cells(std::span<const SolidBody> bodies, lbm::CoveredCel
     if (cover_count_[cell] == 1) {
       solid_fraction_[cell] = 1.0;
       covered_fraction_[k] = 1.0;
-      if (fluid_cells) velocity_x[k] = velocity_y[k] = 0.0;  // the static solid is at rest
+      if (fluid_cells) {
+        fraction[k] = 1.0;
+        velocity_x[k] = velocity_y[k] = 0.0;  // the static solid is at rest
+      }
     } else {
       solid_fraction_[cell] = std::min(1.0, solid_fraction_[cell] + 1.0);
       covered_fraction_[k] += 1.0;
@@ -306,8 +309,6 @@ void ImbCoupling::write_cells(std::span<const SolidBody> bodies, lbm::CoveredCel
     }
   }
   if (!fluid_cells) return;
-  for (const std::uint32_t cell : static_cells_)
-    if (cover_count_[cell] == 1) fraction[slot_of_[cell]] = 1.0;
   for (const std::uint32_t k : shared_slots_) {
     fraction[k] = solid_fraction_[cells_[k]];
     const double inv_covered = 1.0 / covered_fraction_[k];
