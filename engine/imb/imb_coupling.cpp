@@ -83,14 +83,17 @@ void ImbCoupling::trace_body(const SolidBody& body, std::vector<Cover>& covers) 
   const int width = i1 - i0 + 2;
   columns.resize(width);
   rows.resize(j1 - j0 + 2);
-  corners.assign(static_cast<std::size_t>(width) * rows.size(), std::numeric_limits<double>::quiet_NaN());
+  corners.resize(static_cast<std::size_t>(width) * rows.size());
   for (int i = i0; i <= i1 + 1; ++i) columns[i - i0] = quadrants.vertical(i - body.x);
   for (int j = j0; j <= j1 + 1; ++j) rows[j - j0] = quadrants.horizontal(j - body.y);
-  const auto corner = [&](int ci, int cj) {
-    double& q = corners[static_cast<std::size_t>(cj) * width + ci];
-    if (std::isnan(q)) q = quadrants.quadrant(columns[ci], rows[cj]);
-    return q;
-  };
+  for (std::size_t cj = 0; cj < rows.size(); ++cj) {
+    const CircleQuadrants::HorizontalLine row = rows[cj];
+    double* const row_corners = corners.data() + cj * width;
+    const CircleQuadrants::VerticalLine* const lines = columns.data();
+#pragma omp simd
+    for (int ci = 0; ci < width; ++ci) row_corners[ci] = quadrants.quadrant(lines[ci], row);
+  }
+  const auto corner = [&](int ci, int cj) { return corners[static_cast<std::size_t>(cj) * width + ci]; };
   thread_local std::vector<IntervalReach> column_reach;
   column_reach.resize(width - 1);
   for (int i = i0; i <= i1; ++i) column_reach[i - i0] = interval_reach(i, body.x);
