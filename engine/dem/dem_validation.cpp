@@ -121,6 +121,20 @@ std::vector<std::string> validate_dem_setup(const DemParameters& parameters,
     }
     if (in_domain) inside.push_back(i);
   }
+  // Minimum-image contacts (and the IMB's wrapped trace) hold while no disk can reach two
+  // images of another, or its own: the period must exceed twice the largest contact distance.
+  if (domain.periodic_x && disks_usable) {
+    double largest_diameter_m = 0.0;
+    for (const Disk& disk : disks)
+      largest_diameter_m = std::max(largest_diameter_m, 2.0 * disk.radius_m);
+    if (!(domain.length_m > 2.0 * largest_diameter_m))
+      problems.push_back("the periodic domain of length " + format(domain.length_m) +
+                         " m is not longer than two diameters of its largest disk (" +
+                         format(largest_diameter_m) +
+                         " m): a disk would touch two images of a neighbour, or its own; the "
+                         "length must exceed " +
+                         format(2.0 * largest_diameter_m) + " m");
+  }
   std::sort(ids.begin(), ids.end());
   if (std::adjacent_find(ids.begin(), ids.end()) != ids.end()) {
     problems.push_back("disk ids must be unique: they key the contact history");

@@ -73,6 +73,28 @@ TEST(Validation, OverlapAcrossTheSeamIsReported) {
   EXPECT_TRUE(any_contains(DemSystem(DemParameters{}, disks).validate(), "overlap"));
 }
 
+// Minimum-image contacts need a period longer than two of the largest disk's diameters (a
+// disk of diameter d reaches contact distance d): at L = 2d exactly a disk would touch two
+// images of a neighbour; a hair longer is accepted.
+TEST(Validation, APeriodShorterThanTwoDiametersIsReported) {
+  Disk disk = make_disk(1, 0.006, 2650.0);
+  disk.position_m = {0.01, 0.05};
+  const std::vector<Disk> one = {disk};
+  const auto problems_at = [&](double length_m) {
+    DemParameters parameters;
+    parameters.domain.length_m = length_m;
+    return DemSystem(parameters, one).validate();
+  };
+  EXPECT_TRUE(
+      any_contains(problems_at(0.024), "not longer than two diameters of its largest disk"));
+  EXPECT_TRUE(any_contains(problems_at(0.024), "the length must exceed 0.024 m"));
+  EXPECT_TRUE(problems_at(0.0241).empty());
+  DemParameters closed;
+  closed.domain.length_m = 0.02;
+  closed.domain.periodic_x = false;  // a closed box has no images
+  EXPECT_TRUE(DemSystem(closed, one).validate().empty());
+}
+
 TEST(Validation, DisksOutsideThePipeAreReported) {
   std::vector<Disk> disks = good_disks();
   disks[0].position_m.y() = 0.5 * disks[0].radius_m;  // into the bottom wall
