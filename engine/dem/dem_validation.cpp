@@ -23,6 +23,16 @@ std::string body_name(const char* kind, int id, std::size_t index) {
   return name.str();
 }
 
+std::optional<std::string> periodic_length_problem(const char* kind, bool periodic, double length_m,
+                                                   double largest_diameter_m) {
+  if (!periodic || length_m > 2.0 * largest_diameter_m) return std::nullopt;
+  return std::string("the periodic domain of length ") + format_number(length_m) +
+         " m is not longer than two diameters of its largest " + kind + " (" +
+         format_number(largest_diameter_m) + " m): a " + kind +
+         " would touch two images of a neighbour, or its own; the length must exceed " +
+         format_number(2.0 * largest_diameter_m) + " m";
+}
+
 std::vector<std::string> validate_body_loads(bool gravity_finite, double fluid_density_kg_m3,
                                              double time_step_fraction) {
   std::vector<std::string> problems;
@@ -121,19 +131,13 @@ std::vector<std::string> validate_dem_setup(const DemParameters& parameters,
     }
     if (in_domain) inside.push_back(i);
   }
-  // Minimum-image contacts (and the IMB's wrapped trace) hold while no disk can reach two
-  // images of another, or its own: the period must exceed twice the largest contact distance.
-  if (domain.periodic_x && disks_usable) {
+  if (disks_usable) {
     double largest_diameter_m = 0.0;
     for (const Disk& disk : disks)
       largest_diameter_m = std::max(largest_diameter_m, 2.0 * disk.radius_m);
-    if (!(domain.length_m > 2.0 * largest_diameter_m))
-      problems.push_back("the periodic domain of length " + format(domain.length_m) +
-                         " m is not longer than two diameters of its largest disk (" +
-                         format(largest_diameter_m) +
-                         " m): a disk would touch two images of a neighbour, or its own; the "
-                         "length must exceed " +
-                         format(2.0 * largest_diameter_m) + " m");
+    if (auto problem =
+            periodic_length_problem("disk", domain.periodic_x, domain.length_m, largest_diameter_m))
+      problems.push_back(std::move(*problem));
   }
   std::sort(ids.begin(), ids.end());
   if (std::adjacent_find(ids.begin(), ids.end()) != ids.end()) {

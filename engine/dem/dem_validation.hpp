@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,6 +24,12 @@ inline constexpr std::size_t kMaxReportedDisks = 10;
 // The checks the disk and sphere integrators share, on their weight, buoyancy and substep.
 std::vector<std::string> validate_body_loads(bool gravity_finite, double fluid_density_kg_m3,
                                              double time_step_fraction);
+
+// Minimum-image contacts (and the IMB's wrapped trace) hold while no body can reach two images
+// of another, or its own: a periodic length must exceed twice the largest body's diameter.
+// The problem for `kind` ("disk", "sphere") bodies, or none.
+std::optional<std::string> periodic_length_problem(const char* kind, bool periodic, double length_m,
+                                                   double largest_diameter_m);
 
 // How the start-up messages write a number and name a body ("disk 3 (index 2)").
 std::string format_number(double value);

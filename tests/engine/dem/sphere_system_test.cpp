@@ -176,6 +176,23 @@ TEST(SphereSystem, HydrodynamicLoadAccelerates) {
   EXPECT_EQ(system.spheres()[0].hydro_force_N, Eigen::Vector3d::Zero());
 }
 
+// As for disks (Validation.APeriodShorterThanTwoDiametersIsReported): a periodic pipe must be
+// longer than two diameters of its largest sphere, or minimum-image contacts miss an image.
+TEST(SphereSystem, APeriodShorterThanTwoDiametersIsReported) {
+  SphereDemParameters p;
+  Sphere sphere = make_sphere(1, 0.005, 2650.0);
+  sphere.position_m = {0.01, 0.0, 0.0};
+  const auto problems_at = [&](double length_m) {
+    p.domain.length_m = length_m;
+    return SphereSystem(p, {sphere}).validate();
+  };
+  const std::vector<std::string> short_pipe = problems_at(0.02);
+  ASSERT_EQ(short_pipe.size(), 1u);
+  EXPECT_NE(short_pipe[0].find("not longer than two diameters of its largest sphere"),
+            std::string::npos);
+  EXPECT_TRUE(problems_at(0.0201).empty());
+}
+
 // Start-up checks: a sphere through the wall, overlapping spheres, a duplicate id and a
 // sphere beyond an end wall each give their own message.
 TEST(SphereSystem, ValidateNamesEveryProblem) {
