@@ -380,20 +380,30 @@ void Simulation::step() {
     update_wall_model();
     apply_wall_stress();
   };
-  const auto particles = [this] {
+  const auto advance = [this] {
     if (!dem_) return;
     advance_particles();
     check_particles();
     saltation_.update(dem_->disks(), time_s() + units_.dt_s());
-    map_particles();
   };
-  // A bed traced on the map's own threads keeps them (the chain would run it on one). The chain
-  // goes to the first thread, whose block of rows holds the beads on the bottom wall: with it on
-  // the second, the covered cells' data crossed between the cores every step and the validation
-  // scene ran about 10% slower on two threads than with no overlap at all (2026-12-17).
-  const bool concurrent = wall_model_ && dem_ && omp_get_max_threads() > 1 &&
-                          !imb::ImbCoupling::traces_in_parallel(bodies_.size());
-  run_side_by_side(concurrent, particles, wall);
+  const bool two_threads = wall_model_ && dem_ && omp_get_max_threads() > 1;
+  // A bed traced on the map's own threads keeps them (the chain would run it on one): only its
+  // DEM goes beside the wall model. Otherwise the whole chain goes to the first thread, whose
+  // block of rows holds the beads on the bottom wall: with it on the second, the covered cells'
+  // data crossed between the cores every step and the validation scene ran about 10% slower on
+  // two threads than with no overlap at all (2026-12-17).
+  if (imb::ImbCoupling::traces_in_parallel(bodies_.size())) {
+    run_side_by_side(two_threads, advance, wall);
+    if (dem_) map_particles();
+  } else {
+    run_side_by_side(
+        two_threads,
+        [&] {
+          advance();
+          if (dem_) map_particles();
+        },
+        wall);
+  }
   ++step_count_;
 }
 
