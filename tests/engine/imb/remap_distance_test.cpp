@@ -79,9 +79,14 @@ double own_fluctuation(const std::vector<double>& exact) {
   return std::sqrt(square / count) / std::abs(mean / count);
 }
 
-TEST(RemapDistance, ZeroTracesEveryMoveBitForBit) {
-  const std::vector<double> exact = drag_history(2e-3, 0.0);
-  EXPECT_EQ(drag_history(2e-3, 1e-300), exact) << "any distance below a move is the exact map";
+// The threshold itself: a distance just under one step's move (2e-3 cells) still traces every
+// step, so the run is the exact map's bit for bit; just over it, every other step keeps the
+// last trace, and the forces differ.
+TEST(RemapDistance, ADistanceUnderOneStepsMoveTracesEveryStepBitForBit) {
+  constexpr double kSpeed = 2e-3;
+  const std::vector<double> exact = drag_history(kSpeed, 0.0);
+  EXPECT_EQ(drag_history(kSpeed, 0.999 * kSpeed), exact) << "every move is at least the distance";
+  EXPECT_NE(drag_history(kSpeed, 1.001 * kSpeed), exact) << "every other move is under it";
 }
 
 // A bed bead's speeds: the bed's lowest layer (0.05 m/s: 5e-4 cells/step at dx = 1 mm,
