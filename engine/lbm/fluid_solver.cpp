@@ -131,12 +131,14 @@ inline RowSolid slot_solid(CoveredCells& covered, const CoveredCells::Run& r) {
           covered.solid_velocity_y() + shift, covered.gained_x() + shift, covered.gained_y() + shift};
 }
 
-// visit(x, slot) for every column x in [x_begin, x_end) of the runs, with its slot.
+// visit(x, slot, count) for each run's part within [x_begin, x_end): columns x .. x + count - 1
+// and their slots from `slot` on, consecutive in both.
 template <class Visit>
-void for_each_run_column(std::span<const CoveredCells::Run> runs, int x_begin, int x_end, Visit&& visit) {
+void for_each_run_part(std::span<const CoveredCells::Run> runs, int x_begin, int x_end,
+                       Visit&& visit) {
   for (const CoveredCells::Run& r : runs) {
     const int begin = std::max(r.x_begin, x_begin), end = std::min(r.x_end, x_end);
-    for (int x = begin; x < end; ++x) visit(x, r.first_slot + (x - r.x_begin));
+    if (end > begin) visit(begin, r.first_slot + (begin - r.x_begin), end - begin);
   }
 }
 
@@ -155,10 +157,10 @@ inline RowSolid span_solid(int nx, const CoveredCells& covered, std::span<const 
   std::fill(fraction + x_begin, fraction + x_end, 0.0);
   std::fill(velocity_x + x_begin, velocity_x + x_end, 0.0);
   std::fill(velocity_y + x_begin, velocity_y + x_end, 0.0);
-  for_each_run_column(runs, x_begin, x_end, [&](int x, std::size_t slot) {
-    fraction[x] = covered.solid_fraction()[slot];
-    velocity_x[x] = covered.solid_velocity_x()[slot];
-    velocity_y[x] = covered.solid_velocity_y()[slot];
+  for_each_run_part(runs, x_begin, x_end, [&](int x, std::size_t slot, int count) {
+    std::copy_n(covered.solid_fraction() + slot, count, fraction + x);
+    std::copy_n(covered.solid_velocity_x() + slot, count, velocity_x + x);
+    std::copy_n(covered.solid_velocity_y() + slot, count, velocity_y + x);
   });
   return {fraction, velocity_x, velocity_y, velocity_y + nx, velocity_y + 2 * nx};
 }
@@ -166,9 +168,9 @@ inline RowSolid span_solid(int nx, const CoveredCells& covered, std::span<const 
 // The momentum of such a span's run columns into the runs' slots.
 inline void copy_gained(CoveredCells& covered, std::span<const CoveredCells::Run> runs, const RowSolid& solid,
                         int x_begin, int x_end) {
-  for_each_run_column(runs, x_begin, x_end, [&](int x, std::size_t slot) {
-    covered.gained_x()[slot] = solid.gained_x[x];
-    covered.gained_y()[slot] = solid.gained_y[x];
+  for_each_run_part(runs, x_begin, x_end, [&](int x, std::size_t slot, int count) {
+    std::copy_n(solid.gained_x + x, count, covered.gained_x() + slot);
+    std::copy_n(solid.gained_y + x, count, covered.gained_y() + slot);
   });
 }
 
