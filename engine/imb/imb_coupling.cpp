@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "engine/imb/circle_cell_area.hpp"
@@ -76,7 +75,10 @@ void ImbCoupling::trace_body(const SolidBody& body, std::vector<Cover>& covers) 
   const CircleQuadrants quadrants(body.radius);
   // The calling thread's grid lines and the quadrant areas at the grid's
   // corners, each computed once (a cut cell shares two corners with each of
-  // its neighbours in the ring): a bed traces hundreds of bodies a step.
+  // its neighbours in the ring): a bed traces hundreds of bodies a step. All
+  // the box's corners, in one SIMD loop per row: for a bed's small rings that
+  // is cheaper than only the cut cells' corners behind a test each
+  // (bench/disk_map_bench).
   thread_local std::vector<CircleQuadrants::VerticalLine> columns;
   thread_local std::vector<CircleQuadrants::HorizontalLine> rows;
   thread_local std::vector<double> corners;
