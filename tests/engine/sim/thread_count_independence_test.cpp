@@ -8,13 +8,15 @@
 // parallel only from 33 on, which the dense-bed runs exercise.) With the wall
 // model the step runs the wall stress beside the particles' DEM and mapping
 // on two threads, and the row blocks weigh covered cells more: beads along
-// the bottom wall move the blocks' boundaries.
+// the bottom wall move the blocks' boundaries. A bed of more than 32 beads is
+// traced on the threads, its DEM beside the wall model.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <string>
 #include <vector>
 
+#include "engine/imb/imb_coupling.hpp"
 #include "engine/lbm/numerical_blowup.hpp"
 #include "tests/engine/sim/sim_test_configs.hpp"
 
@@ -46,6 +48,20 @@ SimulationConfig bed_row_under_wall_model() {
   return c;
 }
 
+// Forty beads in two rows along the bottom wall, under the wall model: more than the 32 bodies
+// above which the map traces on the threads, and the DEM then runs beside the wall model.
+SimulationConfig forty_beads_under_wall_model() {
+  SimulationConfig c = six_disks();
+  c.fluid.wall_model = lbm::WallModel::kMixingLength;
+  c.particles.disks.clear();
+  for (int k = 0; k < 40; ++k) {
+    const int row = k / 20, column = k % 20;
+    c.particles.disks.push_back({0.004 + 0.008 * column + 0.002 * row, 0.0035 + 0.008 * row, 0.006,
+                                 0.05 * (k % 3 - 1), 0.01 * (k % 2)});
+  }
+  return c;
+}
+
 RunResult run_with_threads(const SimulationConfig& c, int threads) {
   omp_set_num_threads(threads);
   Simulation sim(c);
@@ -71,14 +87,25 @@ TEST(ThreadCountIndependence, CoupledRunIsBitIdenticalOnOneAndTwoThreads) {
   expect_identical(one, two);
 }
 
-TEST(ThreadCountIndependence, BedRowUnderTheWallModelIsBitIdenticalOnOneTwoAndThreeThreads) {
+// The run of c on one, two and three threads, each against the first.
+void expect_identical_on_one_two_and_three_threads(const SimulationConfig& c) {
   const int available = omp_get_max_threads();
-  const RunResult one = run_with_threads(bed_row_under_wall_model(), 1);
-  const RunResult two = run_with_threads(bed_row_under_wall_model(), 2);
-  const RunResult three = run_with_threads(bed_row_under_wall_model(), 3);
+  const RunResult one = run_with_threads(c, 1);
+  const RunResult two = run_with_threads(c, 2);
+  const RunResult three = run_with_threads(c, 3);
   omp_set_num_threads(available);
   expect_identical(one, two);
   expect_identical(one, three);
+}
+
+TEST(ThreadCountIndependence, BedRowUnderTheWallModelIsBitIdenticalOnOneTwoAndThreeThreads) {
+  expect_identical_on_one_two_and_three_threads(bed_row_under_wall_model());
+}
+
+TEST(ThreadCountIndependence, ABedTracedOnTheThreadsIsBitIdenticalOnOneTwoAndThreeThreads) {
+  const SimulationConfig c = forty_beads_under_wall_model();
+  ASSERT_TRUE(imb::ImbCoupling::traces_in_parallel(c.particles.disks.size()));
+  expect_identical_on_one_two_and_three_threads(c);
 }
 
 // A particle that blows up is reported the same way on one thread and on two, where its check
