@@ -132,11 +132,7 @@ std::vector<std::string> validate_dem_setup(const DemParameters& parameters,
     if (in_domain) inside.push_back(i);
   }
   if (disks_usable) {
-    double largest_diameter_m = 0.0;
-    for (const Disk& disk : disks)
-      largest_diameter_m = std::max(largest_diameter_m, 2.0 * disk.radius_m);
-    if (auto problem =
-            periodic_length_problem("disk", domain.periodic_x, domain.length_m, largest_diameter_m))
+    if (auto problem = periodic_length_problem("disk", domain.periodic_x, domain.length_m, disks))
       problems.push_back(std::move(*problem));
   }
   std::sort(ids.begin(), ids.end());

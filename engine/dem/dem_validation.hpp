@@ -1,6 +1,7 @@
 // Start-up checks of a DEM setup: every illegal parameter or initial disk, with how to fix it.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -30,6 +31,15 @@ std::vector<std::string> validate_body_loads(bool gravity_finite, double fluid_d
 // The problem for `kind` ("disk", "sphere") bodies, or none.
 std::optional<std::string> periodic_length_problem(const char* kind, bool periodic, double length_m,
                                                    double largest_diameter_m);
+// The same for bodies with a radius_m (disks, spheres).
+template <class Body>
+std::optional<std::string> periodic_length_problem(const char* kind, bool periodic, double length_m,
+                                                   std::span<const Body> bodies) {
+  double largest_diameter_m = 0.0;
+  for (const Body& body : bodies)
+    largest_diameter_m = std::max(largest_diameter_m, 2.0 * body.radius_m);
+  return periodic_length_problem(kind, periodic, length_m, largest_diameter_m);
+}
 
 // How the start-up messages write a number and name a body ("disk 3 (index 2)").
 std::string format_number(double value);

@@ -96,11 +96,8 @@ std::vector<std::string> validate_sphere_setup(const SphereDemParameters& parame
     }
   }
   if (usable) {
-    double largest_diameter_m = 0.0;
-    for (const Sphere& sphere : spheres)
-      largest_diameter_m = std::max(largest_diameter_m, 2.0 * sphere.radius_m);
-    if (auto problem = periodic_length_problem("sphere", domain.periodic_x, domain.length_m,
-                                               largest_diameter_m))
+    if (auto problem =
+            periodic_length_problem("sphere", domain.periodic_x, domain.length_m, spheres))
       problems.push_back(std::move(*problem));
   }
   std::sort(ids.begin(), ids.end());

@@ -392,18 +392,13 @@ void Simulation::step() {
   // block of rows holds the beads on the bottom wall: with it on the second, the covered cells'
   // data crossed between the cores every step and the validation scene ran about 10% slower on
   // two threads than with no overlap at all (2026-12-17).
-  if (imb::ImbCoupling::traces_in_parallel(bodies_.size())) {
-    run_side_by_side(two_threads, advance, wall);
-    if (dem_) map_particles();
-  } else {
-    run_side_by_side(
-        two_threads,
-        [&] {
-          advance();
-          if (dem_) map_particles();
-        },
-        wall);
-  }
+  const bool map_on_threads = imb::ImbCoupling::traces_in_parallel(bodies_.size());
+  const auto chain = [&] {
+    advance();
+    if (dem_ && !map_on_threads) map_particles();
+  };
+  run_side_by_side(two_threads, chain, wall);
+  if (dem_ && map_on_threads) map_particles();
   ++step_count_;
 }
 
