@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/imb/circle_cell_area.hpp"
 #include "engine/lbm/streaming.hpp"
@@ -258,9 +259,11 @@ void ImbCoupling::collect_shared_slots() {
     if (cover_count_[cells_[k]] > 1) shared_slots_.push_back(static_cast<std::uint32_t>(k));
 }
 
-// One pass over the covers. A cell of one cover (all but a few) takes that cover's fraction and
-// surface velocity as they are; a shared cell sums the static solid and then the bodies in index
-// order, whatever the history of moves, and its velocity is the fraction-weighted mean.
+// A cell of one cover (all but a few) takes that cover's fraction and surface velocity as they
+// are, each body's in parallel for a large set (a cell of one cover belongs to one body). A shared
+// cell sums the static solid and then the bodies in index order, whatever the history of moves
+// and the thread count, and its velocity is the fraction-weighted mean: those few covers are
+// summed after, on one thread.
 void ImbCoupling::write_cells(std::span<const SolidBody> bodies, lbm::CoveredCells* fluid_cells) {
   covered_fraction_.resize(cells_.size());
   double* const fraction = fluid_cells ? fluid_cells->solid_fraction() : nullptr;
@@ -286,30 +289,49 @@ void ImbCoupling::write_cells(std::span<const SolidBody> bodies, lbm::CoveredCel
     }
   }
   const bool with_rotation = parameters_.solid_velocity == SolidVelocity::kWithRotation;
-  for (std::size_t b = 0; b < geometry_.size(); ++b) {
+  const auto surface_velocity = [with_rotation](const SolidBody& body, const Cover& c) {
+    double vx = body.vx, vy = body.vy;
+    if (with_rotation) {
+      vx -= body.omega * c.ry;
+      vy += body.omega * c.rx;
+    }
+    return std::pair{vx, vy};
+  };
+  const std::size_t n = geometry_.size();
+  shared_covers_.resize(n);
+#pragma omp parallel for schedule(static) if (traces_in_parallel(n))
+  for (std::size_t b = 0; b < n; ++b) {
     const SolidBody& body = bodies[b];
-    for (const Cover& c : geometry_[b].covers) {
-      const std::uint32_t k = slot(c);
-      double vx = body.vx, vy = body.vy;
-      if (with_rotation) {
-        vx -= body.omega * c.ry;
-        vy += body.omega * c.rx;
+    const std::vector<Cover>& covers = geometry_[b].covers;
+    std::vector<std::uint32_t>& shared = shared_covers_[b];
+    shared.clear();
+    for (std::uint32_t index = 0; index < covers.size(); ++index) {
+      const Cover& c = covers[index];
+      if (cover_count_[c.cell] != 1) {
+        shared.push_back(index);
+        continue;
       }
-      if (cover_count_[c.cell] == 1) {
-        solid_fraction_[c.cell] = std::min(1.0, c.fraction);
-        covered_fraction_[k] = c.fraction;
-        if (fluid_cells) {
-          fraction[k] = solid_fraction_[c.cell];
-          velocity_x[k] = vx;
-          velocity_y[k] = vy;
-        }
-      } else {
-        solid_fraction_[c.cell] = std::min(1.0, solid_fraction_[c.cell] + c.fraction);
-        covered_fraction_[k] += c.fraction;
-        if (fluid_cells) {
-          velocity_x[k] += c.fraction * vx;
-          velocity_y[k] += c.fraction * vy;
-        }
+      const std::uint32_t k = slot(c);
+      solid_fraction_[c.cell] = std::min(1.0, c.fraction);
+      covered_fraction_[k] = c.fraction;
+      if (fluid_cells) {
+        const auto [vx, vy] = surface_velocity(body, c);
+        fraction[k] = solid_fraction_[c.cell];
+        velocity_x[k] = vx;
+        velocity_y[k] = vy;
+      }
+    }
+  }
+  for (std::size_t b = 0; b < n; ++b) {
+    for (const std::uint32_t index : shared_covers_[b]) {
+      const Cover& c = geometry_[b].covers[index];
+      const std::uint32_t k = slot(c);
+      solid_fraction_[c.cell] = std::min(1.0, solid_fraction_[c.cell] + c.fraction);
+      covered_fraction_[k] += c.fraction;
+      if (fluid_cells) {
+        const auto [vx, vy] = surface_velocity(bodies[b], c);
+        velocity_x[k] += c.fraction * vx;
+        velocity_y[k] += c.fraction * vy;
       }
     }
   }
@@ -378,7 +400,9 @@ void ImbCoupling::collide(const lbm::FluidSolver& fluid, std::span<const SolidBo
   // order, so the loads do not depend on the thread count (bit-reproducible
   // runs and checkpoint restarts with any number of threads).
   loads.assign(bodies.size(), BodyLoad{});
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
+  const std::size_t n = bodies.size();
+#pragma omp parallel for schedule(static) if (traces_in_parallel(n))
+  for (std::size_t b = 0; b < n; ++b) {
     BodyLoad& load = loads[b];
     for (const Cover& c : geometry_[b].covers) {
       const std::uint32_t k = slot(c);
