@@ -314,19 +314,14 @@ struct RowBlock {
   int first, end;
 };
 
-// Thread `thread` of `threads`: consecutive rows of about equal cost, a free
-// cell costing 1 and a covered one kCoveredCellCost, so that the beads along
-// the bottom wall do not load one thread alone. Any split gives the same
-// results: each row's totals are its own.
-RowBlock balanced_row_block(const CoveredCells& covered, int nx, int ny, int thread, int threads) {
-  const auto cost_below = [&](int y) {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx) +
-           (kCoveredCellCost - 1) * covered.cells_below_row(y);
-  };
-  const std::size_t total = cost_below(ny);
-  // The first row whose cost below reaches the thread's share of the total.
+// Thread `thread` of `threads`: a block [first, end) of `count` items (rows, or the rows of a
+// set in order) of about equal cost, cost_below(i) the cost of items 0 .. i - 1.
+template <class CostBelow>
+RowBlock balanced_block(int count, CostBelow cost_below, int thread, int threads) {
+  const std::size_t total = cost_below(count);
+  // The first item whose cost below reaches the thread's share of the total.
   const auto boundary = [&](int t) {
-    int lo = 0, hi = ny;
+    int lo = 0, hi = count;
     while (lo < hi) {
       const int mid = lo + (hi - lo) / 2;
       if (cost_below(mid) * static_cast<std::size_t>(threads) < total * static_cast<std::size_t>(t))
@@ -337,6 +332,25 @@ RowBlock balanced_row_block(const CoveredCells& covered, int nx, int ny, int thr
     return lo;
   };
   return {boundary(thread), boundary(thread + 1)};
+}
+
+// The cost of the cells of rows 0 .. y - 1: a free cell costing 1 and a covered one
+// kCoveredCellCost, so that the beads along the bottom wall do not load one thread alone.
+// Any split gives the same results: each row's totals are its own.
+std::size_t cost_below_row(const CoveredCells& covered, int nx, int y) {
+  return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx) +
+         (kCoveredCellCost - 1) * covered.cells_below_row(y);
+}
+
+// Calls collide(first, end) for each range of consecutive rows in `rows` (increasing).
+template <class Collide>
+void for_each_row_range(std::span<const int> rows, Collide&& collide) {
+  for (std::size_t k = 0; k < rows.size();) {
+    std::size_t last = k;
+    while (last + 1 < rows.size() && rows[last + 1] == rows[last] + 1) ++last;
+    collide(rows[k], rows[last] + 1);
+    k = last + 1;
+  }
 }
 
 // Runs of covered cells closer than this many columns share one covered
@@ -418,57 +432,54 @@ FluidStepTotals stream_collide_row(const LatticePass<Real>& pass, const KernelIn
   return {sums.mass, sums.mx, sums.my, sums.max_u2};
 }
 
+// Rows [first, end) into rows[first .. end - 1], on the calling thread.
+template <class Real, CollisionOperator kOp, bool kLes, bool kForce>
+void stream_collide_rows(const LatticePass<Real>& pass, const KernelInputs& k,
+                         CoveredCells& covered, FluidStepTotals* rows, int first, int end) {
+  const int ny = pass.in->ny();
+  for (int y = first; y < end; ++y) {
+    const std::span<const double> wall =
+        y == 0 ? k.wall_ax_bottom : (y == ny - 1 ? k.wall_ax_top : std::span<const double>{});
+    rows[y] =
+        wall.empty()
+            ? stream_collide_row<Real, kOp, kLes, kForce, false>(pass, k, covered, y, nullptr)
+            : stream_collide_row<Real, kOp, kLes, kForce, true>(pass, k, covered, y, wall.data());
+  }
+}
+
+// The instantiation of stream_collide_rows for an operator, the LES on or off and a body force
+// or none.
+template <class Real>
+using RowsKernel = void (*)(const LatticePass<Real>&, const KernelInputs&, CoveredCells&,
+                            FluidStepTotals*, int, int);
+template <class Real, CollisionOperator kOp>
+RowsKernel<Real> rows_kernel_of(bool les, bool force) {
+  if (les)
+    return force ? stream_collide_rows<Real, kOp, true, true>
+                 : stream_collide_rows<Real, kOp, true, false>;
+  return force ? stream_collide_rows<Real, kOp, false, true>
+               : stream_collide_rows<Real, kOp, false, false>;
+}
+template <class Real>
+RowsKernel<Real> rows_kernel(CollisionOperator op, bool les, const KernelInputs& k) {
+  const bool force = k.accel_x != 0.0 || k.accel_y != 0.0;
+  if (op == CollisionOperator::kRegularized)
+    return rows_kernel_of<Real, CollisionOperator::kRegularized>(les, force);
+  return rows_kernel_of<Real, CollisionOperator::kBgk>(les, force);
+}
+
 // Totals are reduced per row, then over rows in order: the sums do not depend
 // on the thread count, so a run is bit-reproducible with any number of threads.
-template <class Real, CollisionOperator kOp, bool kLes, bool kForce>
-FluidStepTotals stream_collide_kernel(const LatticePass<Real>& pass, const KernelInputs& k,
-                                      CoveredCells& covered,
-                                      std::vector<FluidStepTotals>& rows) {
-  const int nx = pass.in->nx(), ny = pass.in->ny();
-  rows.resize(ny);
-#pragma omp parallel
-  {
-    const RowBlock block = balanced_row_block(covered, nx, ny, omp_get_thread_num(), omp_get_num_threads());
-    for (int y = block.first; y < block.end; ++y) {
-      const std::span<const double> wall =
-          y == 0 ? k.wall_ax_bottom : (y == ny - 1 ? k.wall_ax_top : std::span<const double>{});
-      rows[y] = wall.empty()
-                    ? stream_collide_row<Real, kOp, kLes, kForce, false>(pass, k, covered, y, nullptr)
-                    : stream_collide_row<Real, kOp, kLes, kForce, true>(pass, k, covered, y, wall.data());
-    }
-  }
+void add_row(FluidStepTotals& total, const FluidStepTotals& row) {
+  total.mass += row.mass;
+  total.momentum_x += row.momentum_x;
+  total.momentum_y += row.momentum_y;
+  total.max_speed2 = std::max(total.max_speed2, row.max_speed2);
+}
+FluidStepTotals sum_rows(std::span<const FluidStepTotals> rows) {
   FluidStepTotals total;
-  for (const FluidStepTotals& r : rows) {
-    total.mass += r.mass;
-    total.momentum_x += r.momentum_x;
-    total.momentum_y += r.momentum_y;
-    total.max_speed2 = std::max(total.max_speed2, r.max_speed2);
-  }
+  for (const FluidStepTotals& r : rows) add_row(total, r);
   return total;
-}
-
-template <class Real, CollisionOperator kOp, bool kLes>
-FluidStepTotals dispatch_force(const LatticePass<Real>& pass, const KernelInputs& k,
-                               CoveredCells& covered, std::vector<FluidStepTotals>& rows) {
-  if (k.accel_x != 0.0 || k.accel_y != 0.0)
-    return stream_collide_kernel<Real, kOp, kLes, true>(pass, k, covered, rows);
-  return stream_collide_kernel<Real, kOp, kLes, false>(pass, k, covered, rows);
-}
-
-template <class Real, CollisionOperator kOp>
-FluidStepTotals dispatch_les(const LatticePass<Real>& pass, const KernelInputs& k, bool les,
-                             CoveredCells& covered, std::vector<FluidStepTotals>& rows) {
-  if (les) return dispatch_force<Real, kOp, true>(pass, k, covered, rows);
-  return dispatch_force<Real, kOp, false>(pass, k, covered, rows);
-}
-
-template <class Real>
-FluidStepTotals dispatch_operator(const LatticePass<Real>& pass, const KernelInputs& k,
-                                  CollisionOperator op, bool les, CoveredCells& covered,
-                                  std::vector<FluidStepTotals>& rows) {
-  if (op == CollisionOperator::kRegularized)
-    return dispatch_les<Real, CollisionOperator::kRegularized>(pass, k, les, covered, rows);
-  return dispatch_les<Real, CollisionOperator::kBgk>(pass, k, les, covered, rows);
 }
 
 // The current post-collision state in the pull layout, as put(slot, stored)
@@ -514,6 +525,7 @@ FluidSolver::FluidSolver(int nx, int ny, const CollisionParameters& collision,
     if (two_lattices) next32_ = LbmField32(nx, ny);
   }
   set_covered_cells({});
+  row_totals_.resize(ny);
 }
 
 int FluidSolver::nx() const { return float32() ? lattice32_.nx() : lattice_.nx(); }
@@ -551,21 +563,98 @@ void FluidSolver::initialize_equilibrium(std::span<const double> rho, std::span<
   streamed_in_place_ = false;
 }
 
+namespace {
+
+// A step's lattice pass, its inputs and its kernel, as the solver's state sets them.
 template <class Real>
-FluidStepTotals FluidSolver::stream_collide_on(BasicLbmField<Real>& lattice, BasicLbmField<Real>& next) {
+struct PreparedPass {
+  LatticePass<Real> pass;
+  KernelInputs inputs;
+  RowsKernel<Real> kernel;
+};
+template <class Real>
+PreparedPass<Real> prepare_pass(BasicLbmField<Real>& lattice, BasicLbmField<Real>& next,
+                                StreamingScheme streaming, bool streamed_in_place,
+                                BoundaryY boundary, const CollisionParameters& collision,
+                                const CoveredCells& covered, const std::vector<RowRelaxation>& rows,
+                                double accel_x, double accel_y,
+                                std::span<const double> wall_ax_bottom,
+                                std::span<const double> wall_ax_top) {
   LatticePass<Real> pass{PassKind::kPull, &lattice, &next};
-  if (streaming_ == StreamingScheme::kAa)
-    pass = {streamed_in_place_ ? PassKind::kAaLocal : PassKind::kAaNeighbour, &lattice, &lattice};
-  const double cs = collision_.smagorinsky_constant;
-  const KernelInputs k{boundary_, covered_.weighting(), rows_.data(), 18.0 * cs * cs, accel_x_,
-                             accel_y_,  wall_ax_bottom_,      wall_ax_top_};
-  return dispatch_operator(pass, k, collision_.op, cs != 0.0, covered_, row_totals_);
+  if (streaming == StreamingScheme::kAa)
+    pass = {streamed_in_place ? PassKind::kAaLocal : PassKind::kAaNeighbour, &lattice, &lattice};
+  const double cs = collision.smagorinsky_constant;
+  const KernelInputs k{boundary, covered.weighting(), rows.data(), 18.0 * cs * cs, accel_x,
+                       accel_y,  wall_ax_bottom,      wall_ax_top};
+  return {pass, k, rows_kernel<Real>(collision.op, cs != 0.0, k)};
+}
+
+}  // namespace
+
+template <class Real>
+void FluidSolver::collide_rows_on(BasicLbmField<Real>& lattice, BasicLbmField<Real>& next,
+                                  RowSet set) {
+  const PreparedPass<Real> p =
+      prepare_pass(lattice, next, streaming_, streamed_in_place_, boundary_, collision_, covered_,
+                   rows_, accel_x_, accel_y_, wall_ax_bottom_, wall_ax_top_);
+  const int nx = lattice.nx(), ny = lattice.ny();
+  const auto collide = [&](int first, int end) {
+    p.kernel(p.pass, p.inputs, covered_, row_totals_.data(), first, end);
+  };
+  if (set == RowSet::kAll) {
+#pragma omp parallel
+    {
+      const RowBlock block = balanced_block(
+          ny, [&](int y) { return cost_below_row(covered_, nx, y); }, omp_get_thread_num(),
+          omp_get_num_threads());
+      collide(block.first, block.end);
+    }
+    return;
+  }
+  const bool want_covered = set == RowSet::kCovered;
+  set_rows_.clear();
+  set_cost_below_.assign(1, 0);
+  for (int y = 0; y < ny; ++y) {
+    if (covered_.row_runs(y).empty() == want_covered) continue;
+    set_rows_.push_back(y);
+    set_cost_below_.push_back(set_cost_below_.back() + cost_below_row(covered_, nx, y + 1) -
+                              cost_below_row(covered_, nx, y));
+  }
+  const std::span<const int> rows = set_rows_;
+  if (set == RowSet::kFree) {
+    for_each_row_range(rows, collide);
+    return;
+  }
+#pragma omp parallel
+  {
+    const RowBlock block = balanced_block(
+        static_cast<int>(rows.size()), [&](int i) { return set_cost_below_[i]; },
+        omp_get_thread_num(), omp_get_num_threads());
+    for_each_row_range(rows.subspan(block.first, block.end - block.first), collide);
+  }
 }
 
 FluidStepTotals FluidSolver::stream_collide() {
-  if (float32()) return stream_collide_on(lattice32_, next32_);
-  return stream_collide_on(lattice_, next_);
+  collide_rows(RowSet::kAll);
+  return sum_rows(row_totals_);
 }
+
+FluidStepTotals FluidSolver::collide_covered_rows() {
+  collide_rows(RowSet::kCovered);
+  FluidStepTotals covered;
+  for (const int y : set_rows_) add_row(covered, row_totals_[y]);
+  return covered;
+}
+void FluidSolver::collide_free_rows() { collide_rows(RowSet::kFree); }
+
+void FluidSolver::collide_rows(RowSet set) {
+  if (float32())
+    collide_rows_on(lattice32_, next32_, set);
+  else
+    collide_rows_on(lattice_, next_, set);
+}
+
+FluidStepTotals FluidSolver::row_pass_totals() const { return sum_rows(row_totals_); }
 
 void FluidSolver::finish_step() {
   if (streaming_ == StreamingScheme::kPull) {

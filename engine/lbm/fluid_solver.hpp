@@ -78,6 +78,16 @@ class FluidSolver {
   void finish_step();
   // stream_collide() then finish_step(): a fluid-only step.
   FluidStepTotals step();
+  // One stream_collide() in two parts, for a time step that runs the particles' work beside
+  // the fluid's free rows: collide_covered_rows() collides every row that holds a covered cell,
+  // on the threads of its own parallel region, and returns their totals (a coupling may then
+  // read their momentum), and
+  // collide_free_rows() every other row, on the calling thread, which may run beside anything
+  // that neither writes the fluid nor maps its covered cells anew. Then row_pass_totals() sums
+  // the rows as stream_collide() returns them, bit for bit, and finish_step() follows.
+  FluidStepTotals collide_covered_rows();
+  void collide_free_rows();
+  FluidStepTotals row_pass_totals() const;
 
   // Per-row base relaxation time (molecular plus a wall model's eddy
   // viscosity): row y relaxes towards tau0[y], with the LES on top. Every row
@@ -137,8 +147,11 @@ class FluidSolver {
       f(lattice_);
     }
   }
+  // The rows of the step's pass that stream_collide() (kAll) and its two parts collide.
+  enum class RowSet { kAll, kCovered, kFree };
+  void collide_rows(RowSet set);
   template <class Real>
-  FluidStepTotals stream_collide_on(BasicLbmField<Real>& lattice, BasicLbmField<Real>& next);
+  void collide_rows_on(BasicLbmField<Real>& lattice, BasicLbmField<Real>& next, RowSet set);
   void check_population_count(std::size_t n, const char* caller) const;
 
   CollisionParameters collision_;
@@ -160,6 +173,9 @@ class FluidSolver {
   CoveredCells covered_;
   std::vector<double> wall_ax_bottom_, wall_ax_top_;
   std::vector<FluidStepTotals> row_totals_;
+  // Scratch of collide_rows(): a row set, and the cost of its rows before each.
+  std::vector<int> set_rows_;
+  std::vector<std::size_t> set_cost_below_;
 };
 
 }  // namespace pf::lbm

@@ -6,12 +6,16 @@
 
 namespace pf::lbm {
 
+bool part_is_sane(const FluidStepTotals& part, const SaneRange& range) {
+  return std::isfinite(part.mass) && part.max_speed2 < range.max_speed * range.max_speed &&
+         std::isfinite(part.momentum_x) && std::isfinite(part.momentum_y);
+}
+
 bool totals_are_sane(const FluidStepTotals& totals, double cells, const SaneRange& range) {
   const double mean_density = totals.mass / cells;
   // NaN anywhere makes the sums NaN and these comparisons false.
   return mean_density > range.min_density && mean_density < range.max_density &&
-         totals.max_speed2 < range.max_speed * range.max_speed && std::isfinite(totals.momentum_x) &&
-         std::isfinite(totals.momentum_y);
+         part_is_sane(totals, range);
 }
 
 bool find_insane_cell(const FluidSolver& solver, const SaneRange& range, int& x, int& y,

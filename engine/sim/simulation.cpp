@@ -1,13 +1,14 @@
 // The time loop of one run (see simulation.hpp).
 #include "engine/sim/simulation.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
-
-#include <omp.h>
 
 #include "engine/core/side_by_side.hpp"
 #include "engine/dem/dem_validation.hpp"
@@ -358,6 +359,14 @@ void Simulation::step() {
     throw std::logic_error(
         "Simulation::step: a bed built for a restore steps only after restore_state()");
   drive_fluid();
+  if (dem_ && imb::ImbCoupling::traces_in_parallel(bodies_.size()) && omp_get_max_threads() > 1)
+    step_particles_beside_free_rows();
+  else
+    step_fluid_then_particles();
+  ++step_count_;
+}
+
+void Simulation::step_fluid_then_particles() {
   lbm::FluidStepTotals totals;
   {
     ScopedPhase timed(timers_, Phase::kFluid);
@@ -373,33 +382,72 @@ void Simulation::step() {
   // The wall model reads the fluid's two wall rows and sets its wall stress and row relaxation;
   // the particles' chain reads the loads and hands the fluid its next covered cells: they share
   // nothing, and on two threads run at once. The chain ends with the map of the moved bodies for
-  // the next step, so that between steps the map is that of the bodies observers see.
-  const auto wall = [this] {
-    if (!wall_model_) return;
-    ScopedPhase timed(timers_, Phase::kFluid);
-    update_wall_model();
-    apply_wall_stress();
-  };
-  const auto advance = [this] {
-    if (!dem_) return;
-    advance_particles();
-    check_particles();
-    saltation_.update(dem_->disks(), time_s() + units_.dt_s());
-  };
+  // the next step, so that between steps the map is that of the bodies observers see. The whole
+  // chain goes to the first thread, whose block of rows holds the beads on the bottom wall: with
+  // it on the second, the covered cells' data crossed between the cores every step and the
+  // validation scene ran about 10% slower on two threads than with no overlap at all
+  // (2026-12-17).
   const bool two_threads = wall_model_ && dem_ && omp_get_max_threads() > 1;
-  // A bed traced on the map's own threads keeps them (the chain would run it on one): only its
-  // DEM goes beside the wall model. Otherwise the whole chain goes to the first thread, whose
-  // block of rows holds the beads on the bottom wall: with it on the second, the covered cells'
-  // data crossed between the cores every step and the validation scene ran about 10% slower on
-  // two threads than with no overlap at all (2026-12-17).
-  const bool map_on_threads = imb::ImbCoupling::traces_in_parallel(bodies_.size());
-  const auto chain = [&] {
-    advance();
-    if (dem_ && !map_on_threads) map_particles();
+  const auto chain = [this] {
+    if (!dem_) return;
+    advance_and_check_particles();
+    map_particles();
   };
-  run_side_by_side(two_threads, chain, wall);
-  if (dem_ && map_on_threads) map_particles();
-  ++step_count_;
+  run_side_by_side(two_threads, chain, [this] { run_wall_model(); });
+}
+
+// A bed traced on the threads (bench/README.md): its DEM alone takes about as long as the
+// fluid's rows without covered cells, which it does not need, so those rows and the wall model
+// run beside it instead of before it. The map, on both threads, ends the step.
+void Simulation::step_particles_beside_free_rows() {
+  lbm::FluidStepTotals covered_rows;
+  {
+    ScopedPhase timed(timers_, Phase::kFluid);
+    covered_rows = fluid_.collide_covered_rows();
+  }
+  // The particles read only the covered rows' momentum. Rows that show trouble make the whole
+  // step's check below fail too, and it reports the fluid's blow-up, not what the particles
+  // would have made of its loads.
+  const bool loads_sane = lbm::part_is_sane(covered_rows, config_.sane_range);
+  if (loads_sane) {
+    ScopedPhase timed(timers_, Phase::kCoupling);
+    imb_.collide(fluid_, bodies_, loads_);  // on the threads, body by body
+  }
+  const auto particles = [&] {
+    if (loads_sane) advance_and_check_particles();
+  };
+  const auto free_rows_and_wall = [this] {
+    {
+      ScopedPhase timed(timers_, Phase::kFluid);
+      fluid_.collide_free_rows();
+    }
+    fluid_.finish_step();
+    run_wall_model();
+  };
+  std::exception_ptr failure;
+  try {
+    run_side_by_side(true, particles, free_rows_and_wall);
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  const lbm::FluidStepTotals totals = fluid_.row_pass_totals();
+  check_fluid(totals);
+  if (failure) std::rethrow_exception(failure);
+  last_bulk_velocity_ = totals.momentum_x / totals.mass;
+  map_particles();
+}
+
+void Simulation::run_wall_model() {
+  if (!wall_model_) return;
+  ScopedPhase timed(timers_, Phase::kFluid);
+  update_wall_model();
+  apply_wall_stress();
+}
+
+void Simulation::advance_and_check_particles() {
+  advance_particles();
+  check_particles();
+  saltation_.update(dem_->disks(), time_s() + units_.dt_s());
 }
 
 void Simulation::sample_particles() {

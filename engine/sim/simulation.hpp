@@ -132,6 +132,11 @@ class Simulation {
 
  private:
   void drive_fluid();
+  // The two orders of a step's work (step()).
+  void step_fluid_then_particles();
+  void step_particles_beside_free_rows();
+  void run_wall_model();  // update_wall_model() and apply_wall_stress(), if there is a model
+  void advance_and_check_particles();
   void update_wall_model();
   void apply_wall_stress();
   double fluid_velocity_at_bead_top();

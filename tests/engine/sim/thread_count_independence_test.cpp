@@ -9,7 +9,8 @@
 // model the step runs the wall stress beside the particles' DEM and mapping
 // on two threads, and the row blocks weigh covered cells more: beads along
 // the bottom wall move the blocks' boundaries. A bed of more than 32 beads is
-// traced on the threads, its DEM beside the wall model.
+// traced on the threads, its DEM beside the fluid's rows without covered cells and the wall
+// model.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -108,31 +109,69 @@ TEST(ThreadCountIndependence, ABedTracedOnTheThreadsIsBitIdenticalOnOneTwoAndThr
   expect_identical_on_one_two_and_three_threads(c);
 }
 
-// A particle that blows up is reported the same way on one thread and on two, where its check
-// runs beside the wall model: the same step and the same message (the speed bound is set so low
-// that the first step's bead motion exceeds it).
-TEST(ThreadCountIndependence, AParticleBlowUpReadsTheSameOnOneAndTwoThreads) {
+struct BlowUp {
+  long step = 0;
+  std::string message;
+};
+
+// The blow-up that c's run meets within ten steps, on `threads` threads.
+BlowUp blow_up_on(const SimulationConfig& c, int threads) {
   const int available = omp_get_max_threads();
-  SimulationConfig c = bed_row_under_wall_model();
-  c.max_particle_speed_m_s = 1e-9;
-  std::string messages[2];
-  long steps[2] = {0, 0};
-  for (int threads : {1, 2}) {
-    omp_set_num_threads(threads);
+  omp_set_num_threads(threads);
+  BlowUp blow_up;
+  try {
     Simulation sim(c);
-    try {
-      for (int s = 0; s < 10; ++s) sim.step();
-      ADD_FAILURE() << "no blow-up on " << threads << " threads";
-    } catch (const lbm::NumericalBlowup& e) {
-      messages[threads - 1] = e.what();
-      steps[threads - 1] = e.step();
-    }
+    for (int s = 0; s < 10; ++s) sim.step();
+    ADD_FAILURE() << "no blow-up on " << threads << " threads";
+  } catch (const lbm::NumericalBlowup& e) {
+    blow_up = {e.step(), e.what()};
   }
   omp_set_num_threads(available);
-  EXPECT_EQ(steps[0], 1);
-  EXPECT_EQ(steps[0], steps[1]);
-  EXPECT_EQ(messages[0], messages[1]);
-  EXPECT_NE(messages[0].find("particle blow-up at step 1"), std::string::npos) << messages[0];
+  return blow_up;
+}
+
+// c blows up at step 1 with the same message on one thread and on two, and the message starts
+// with `kind`.
+void expect_same_blow_up_at_step_one(const SimulationConfig& c, const std::string& kind) {
+  const BlowUp one = blow_up_on(c, 1), two = blow_up_on(c, 2);
+  EXPECT_EQ(one.step, 1);
+  EXPECT_EQ(two.step, one.step);
+  EXPECT_EQ(two.message, one.message);
+  EXPECT_EQ(one.message.rfind(kind + " at step 1", 0), 0u) << one.message;
+}
+
+// A particle that blows up is reported the same way on one thread and on two, where its check
+// runs beside the wall model (a row of beads) or beside the free rows of the fluid (a bed traced
+// on the threads): the speed bound is set so low that the first step's bead motion exceeds it.
+TEST(ThreadCountIndependence, AParticleBlowUpReadsTheSameOnOneAndTwoThreads) {
+  SimulationConfig c = bed_row_under_wall_model();
+  c.max_particle_speed_m_s = 1e-9;
+  expect_same_blow_up_at_step_one(c, "particle blow-up");
+}
+TEST(ThreadCountIndependence,
+     AParticleBlowUpInABedTracedOnTheThreadsReadsTheSameOnOneAndTwoThreads) {
+  SimulationConfig c = forty_beads_under_wall_model();
+  c.max_particle_speed_m_s = 1e-9;
+  expect_same_blow_up_at_step_one(c, "particle blow-up");
+}
+
+// A fluid out of its sane range in a bed traced on the threads is reported as the fluid's
+// blow-up on two threads too, where the bed's DEM runs beside the fluid's free rows, even when
+// the particles blow up in the same step (their speed bound is set below their motion, as
+// above): one thread checks the fluid before the particles move. On two, the particles do not
+// see the loads when the covered rows show the trouble (a speed bound below the flow's), and the
+// fluid's check comes before anything they did with them when only the whole lattice does (a
+// density bound above the fluid's: the covered rows alone cannot tell).
+TEST(ThreadCountIndependence, AFluidBlowUpInABedTracedOnTheThreadsIsTheFluidsOnOneAndTwoThreads) {
+  SimulationConfig fast = forty_beads_under_wall_model();
+  fast.max_particle_speed_m_s = 1e-9;
+  fast.sane_range.max_speed = 1e-6;
+  expect_same_blow_up_at_step_one(fast, "numerical blow-up");
+  SimulationConfig dense = forty_beads_under_wall_model();
+  dense.max_particle_speed_m_s = 1e-9;
+  dense.sane_range.min_density = 1.5;
+  dense.sane_range.max_density = 3.0;
+  expect_same_blow_up_at_step_one(dense, "numerical blow-up");
 }
 
 }  // namespace
