@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <utility>
 
 #include "engine/imb/circle_cell_area.hpp"
 #include "engine/lbm/streaming.hpp"
@@ -40,6 +39,20 @@ enum BodyChange : char { kUnmoved = 0, kMovedWithinItsCells = 1, kCellsChanged =
 void sort_unique(std::vector<std::uint32_t>& cells) {
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+}
+
+// visit(b) for bodies b = 0 .. n - 1, which must be independent: on the threads of a parallel
+// loop for a large set, and for a small one on the calling thread without entering a parallel
+// region at all (an `if` clause still starts one: some 2 us a call, a ninth of the five
+// saltating beads' map and loads in bench/disk_map_bench).
+template <class Visit>
+void for_each_body(std::size_t n, Visit&& visit) {
+  if (ImbCoupling::traces_in_parallel(n)) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t b = 0; b < n; ++b) visit(b);
+  } else {
+    for (std::size_t b = 0; b < n; ++b) visit(b);
+  }
 }
 
 }  // namespace
@@ -136,14 +149,13 @@ bool ImbCoupling::update_geometry(std::span<const SolidBody> bodies) {
   // Each moved body is traced on its own (the ring's areas are the cost), in
   // parallel for large sets: the same result for any thread count.
   const double remap_distance2 = parameters_.remap_distance * parameters_.remap_distance;
-#pragma omp parallel for schedule(static) if (traces_in_parallel(n))
-  for (std::size_t b = 0; b < n; ++b) {
+  for_each_body(n, [&](std::size_t b) {
     BodyGeometry& g = geometry_[b];
     const SolidBody& body = bodies[b];
     if (g.mapped && g.radius == body.radius) {
       const double dx = body.x - g.x, dy = body.y - g.y;
-      if (dx == 0.0 && dy == 0.0) continue;
-      if (dx * dx + dy * dy < remap_distance2) continue;  // the geometry lags by less than that
+      if (dx == 0.0 && dy == 0.0) return;
+      if (dx * dx + dy * dy < remap_distance2) return;  // the geometry lags by less than that
     }
     trace_body(body, traced_[b]);
     const bool same = g.mapped && same_cells(g.covers, traced_[b]);
@@ -153,7 +165,7 @@ bool ImbCoupling::update_geometry(std::span<const SolidBody> bodies) {
     g.y = body.y;
     g.radius = body.radius;
     g.mapped = true;
-  }
+  });
   if (new_set || static_changed_) {
     rebuild_covered_cells();
   } else if (std::find(cells_changed_.begin(), cells_changed_.end(), kCellsChanged) != cells_changed_.end()) {
@@ -259,11 +271,9 @@ void ImbCoupling::collect_shared_slots() {
     if (cover_count_[cells_[k]] > 1) shared_slots_.push_back(static_cast<std::uint32_t>(k));
 }
 
-// A cell of one cover (all but a few) takes that cover's fraction and surface velocity as they
-// are, each body's in parallel for a large set (a cell of one cover belongs to one body). A shared
-// cell sums the static solid and then the bodies in index order, whatever the history of moves
-// and the thread count, and its velocity is the fraction-weighted mean: those few covers are
-// summed after, on one thread.
+// One pass over the covers. A cell of one cover (all but a few) takes that cover's fraction and
+// surface velocity as they are; a shared cell sums the static solid and then the bodies in index
+// order, whatever the history of moves, and its velocity is the fraction-weighted mean.
 void ImbCoupling::write_cells(std::span<const SolidBody> bodies, lbm::CoveredCells* fluid_cells) {
   covered_fraction_.resize(cells_.size());
   double* const fraction = fluid_cells ? fluid_cells->solid_fraction() : nullptr;
@@ -289,49 +299,30 @@ void ImbCoupling::write_cells(std::span<const SolidBody> bodies, lbm::CoveredCel
     }
   }
   const bool with_rotation = parameters_.solid_velocity == SolidVelocity::kWithRotation;
-  const auto surface_velocity = [with_rotation](const SolidBody& body, const Cover& c) {
-    double vx = body.vx, vy = body.vy;
-    if (with_rotation) {
-      vx -= body.omega * c.ry;
-      vy += body.omega * c.rx;
-    }
-    return std::pair{vx, vy};
-  };
-  const std::size_t n = geometry_.size();
-  shared_covers_.resize(n);
-#pragma omp parallel for schedule(static) if (traces_in_parallel(n))
-  for (std::size_t b = 0; b < n; ++b) {
+  for (std::size_t b = 0; b < geometry_.size(); ++b) {
     const SolidBody& body = bodies[b];
-    const std::vector<Cover>& covers = geometry_[b].covers;
-    std::vector<std::uint32_t>& shared = shared_covers_[b];
-    shared.clear();
-    for (std::uint32_t index = 0; index < covers.size(); ++index) {
-      const Cover& c = covers[index];
-      if (cover_count_[c.cell] != 1) {
-        shared.push_back(index);
-        continue;
-      }
+    for (const Cover& c : geometry_[b].covers) {
       const std::uint32_t k = slot(c);
-      solid_fraction_[c.cell] = std::min(1.0, c.fraction);
-      covered_fraction_[k] = c.fraction;
-      if (fluid_cells) {
-        const auto [vx, vy] = surface_velocity(body, c);
-        fraction[k] = solid_fraction_[c.cell];
-        velocity_x[k] = vx;
-        velocity_y[k] = vy;
+      double vx = body.vx, vy = body.vy;
+      if (with_rotation) {
+        vx -= body.omega * c.ry;
+        vy += body.omega * c.rx;
       }
-    }
-  }
-  for (std::size_t b = 0; b < n; ++b) {
-    for (const std::uint32_t index : shared_covers_[b]) {
-      const Cover& c = geometry_[b].covers[index];
-      const std::uint32_t k = slot(c);
-      solid_fraction_[c.cell] = std::min(1.0, solid_fraction_[c.cell] + c.fraction);
-      covered_fraction_[k] += c.fraction;
-      if (fluid_cells) {
-        const auto [vx, vy] = surface_velocity(bodies[b], c);
-        velocity_x[k] += c.fraction * vx;
-        velocity_y[k] += c.fraction * vy;
+      if (cover_count_[c.cell] == 1) {
+        solid_fraction_[c.cell] = std::min(1.0, c.fraction);
+        covered_fraction_[k] = c.fraction;
+        if (fluid_cells) {
+          fraction[k] = solid_fraction_[c.cell];
+          velocity_x[k] = vx;
+          velocity_y[k] = vy;
+        }
+      } else {
+        solid_fraction_[c.cell] = std::min(1.0, solid_fraction_[c.cell] + c.fraction);
+        covered_fraction_[k] += c.fraction;
+        if (fluid_cells) {
+          velocity_x[k] += c.fraction * vx;
+          velocity_y[k] += c.fraction * vy;
+        }
       }
     }
   }
@@ -400,9 +391,7 @@ void ImbCoupling::collide(const lbm::FluidSolver& fluid, std::span<const SolidBo
   // order, so the loads do not depend on the thread count (bit-reproducible
   // runs and checkpoint restarts with any number of threads).
   loads.assign(bodies.size(), BodyLoad{});
-  const std::size_t n = bodies.size();
-#pragma omp parallel for schedule(static) if (traces_in_parallel(n))
-  for (std::size_t b = 0; b < n; ++b) {
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
     BodyLoad& load = loads[b];
     for (const Cover& c : geometry_[b].covers) {
       const std::uint32_t k = slot(c);

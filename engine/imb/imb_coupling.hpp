@@ -91,8 +91,8 @@ class ImbCoupling {
   // those positions), as the uninterrupted run last traced it.
   std::vector<TracedPosition> traced_positions() const;
   void restore_traces(std::span<const SolidBody> bodies_at_traces, lbm::FluidSolver& fluid);
-  // Whether map() traces and writes, and collide() sums the loads of, this many bodies on the
-  // threads of their own parallel loops (a few bodies are handled faster by one thread).
+  // Whether map() traces this many moved bodies on the threads of its own
+  // parallel loop (a few bodies are traced faster by one thread).
   static bool traces_in_parallel(std::size_t bodies) { return bodies > kParallelTraceBodies; }
 
   // After FluidSolver::stream_collide(), which collided the covered cells
@@ -174,7 +174,6 @@ class ImbCoupling {
   // Scratch of map().
   std::vector<std::vector<Cover>> traced_;   // each body's fresh covers, then its old ones
   std::vector<char> cells_changed_;          // per body
-  std::vector<std::vector<std::uint32_t>> shared_covers_;  // per body: its covers of shared cells
   std::vector<std::uint32_t> entering_, leaving_, edited_cells_;
   const lbm::FluidSolver* covered_by_ = nullptr;  // the fluid told about cells_
   std::size_t covered_generation_ = 0;

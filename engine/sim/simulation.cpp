@@ -409,12 +409,13 @@ void Simulation::step_particles_beside_free_rows() {
   // step's check below fail too, and it reports the fluid's blow-up, not what the particles
   // would have made of its loads.
   const bool loads_sane = lbm::part_is_sane(covered_rows, config_.sane_range);
-  if (loads_sane) {
-    ScopedPhase timed(timers_, Phase::kCoupling);
-    imb_.collide(fluid_, bodies_, loads_);  // on the threads, body by body
-  }
   const auto particles = [&] {
-    if (loads_sane) advance_and_check_particles();
+    if (!loads_sane) return;
+    {
+      ScopedPhase timed(timers_, Phase::kCoupling);
+      imb_.collide(fluid_, bodies_, loads_);
+    }
+    advance_and_check_particles();
   };
   const auto free_rows_and_wall = [this] {
     {
