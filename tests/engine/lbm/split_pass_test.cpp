@@ -21,16 +21,16 @@
 namespace pf::lbm {
 namespace {
 
-constexpr int kNx = 61, kNy = 12;
+constexpr int kColumns = 61, kRows = 12;
 
-FluidSolver perturbed_solver(StreamingScheme streaming, PopulationPrecision precision) {
+FluidSolver solver_with_perturbed_state(StreamingScheme streaming, PopulationPrecision precision) {
   CollisionParameters p;
   p.op = CollisionOperator::kRegularized;
   p.tau0 = 0.52;
   p.smagorinsky_constant = 0.14;
-  FluidSolver solver(kNx, kNy, p, BoundaryY::kWalls, streaming, precision);
+  FluidSolver solver(kColumns, kRows, p, BoundaryY::kWalls, streaming, precision);
   solver.set_body_acceleration(2e-6, -1e-6);
-  solver.restore_post_collision_populations(perturbed_equilibrium_state(kNx, kNy, 3));
+  solver.restore_post_collision_populations(perturbed_equilibrium_state(kColumns, kRows, 3));
   return solver;
 }
 
@@ -38,8 +38,8 @@ FluidSolver perturbed_solver(StreamingScheme streaming, PopulationPrecision prec
 void cover_some_rows(FluidSolver& solver) {
   std::vector<std::uint32_t> cells;
   for (int y : {0, 1, 5, 6, 11})
-    for (int x = (3 * y) % 7; x < kNx; x += 4)
-      cells.push_back(static_cast<std::uint32_t>(y * kNx + x));
+    for (int x = (3 * y) % 7; x < kColumns; x += 4)
+      cells.push_back(static_cast<std::uint32_t>(y * kColumns + x));
   solver.set_covered_cells(cells);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> fraction(0.0, 1.0), velocity(-0.03, 0.03);
@@ -60,7 +60,7 @@ void expect_same_totals(const FluidStepTotals& a, const FluidStepTotals& b) {
 
 void expect_parts_equal_whole(StreamingScheme streaming, PopulationPrecision precision,
                               bool free_rows_first) {
-  FluidSolver whole = perturbed_solver(streaming, precision);
+  FluidSolver whole = solver_with_perturbed_state(streaming, precision);
   cover_some_rows(whole);
   FluidSolver parts = whole;
   for (int step = 0; step < 3; ++step) {
