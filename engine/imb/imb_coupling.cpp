@@ -43,8 +43,8 @@ void sort_unique(std::vector<std::uint32_t>& cells) {
 
 // visit(b) for bodies b = 0 .. n - 1, which must be independent: on the threads of a parallel
 // loop for a large set, and for a small one on the calling thread without entering a parallel
-// region at all (an `if` clause still starts one: some 2 us a call, a ninth of the five
-// saltating beads' map and loads in bench/disk_map_bench).
+// region at all (an `if` clause still starts one, which costs the few saltating beads' map a
+// measurable share: bench/README.md, 2026-12-18).
 template <class Visit>
 void for_each_body(std::size_t n, Visit&& visit) {
   if (ImbCoupling::traces_in_parallel(n)) {

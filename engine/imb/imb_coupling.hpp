@@ -95,7 +95,7 @@ class ImbCoupling {
   // parallel loop (a few bodies are traced faster by one thread).
   static bool traces_in_parallel(std::size_t bodies) { return bodies > kParallelTraceBodies; }
 
-  // After FluidSolver::stream_collide(), which collided the covered cells
+  // After FluidSolver::stream_collide() (or its covered rows), which collided the covered cells
   // with the Noble-Torczynski solid term (lbm::CoveredCells,
   // docs/method.md section 5): each body's load, the opposite of the
   // momentum the solid term gave the fluid in its cells, shared by fraction.

@@ -314,17 +314,18 @@ struct RowBlock {
   int first, end;
 };
 
-// Thread `thread` of `threads`: a block [first, end) of `count` items (rows, or the rows of a
-// set in order) of about equal cost, cost_below(i) the cost of items 0 .. i - 1.
-template <class CostBelow>
-RowBlock balanced_block(int count, CostBelow cost_below, int thread, int threads) {
-  const std::size_t total = cost_below(count);
+// Thread `thread` of `threads`: a block [first, end) of consecutive items (the rows of a set,
+// in order) of about equal cost; cost_below[i] is the cost of items 0 .. i - 1, for i up to the
+// item count.
+RowBlock balanced_block(std::span<const std::size_t> cost_below, int thread, int threads) {
+  const int count = static_cast<int>(cost_below.size()) - 1;
+  const std::size_t total = cost_below[count];
   // The first item whose cost below reaches the thread's share of the total.
   const auto boundary = [&](int t) {
     int lo = 0, hi = count;
     while (lo < hi) {
       const int mid = lo + (hi - lo) / 2;
-      if (cost_below(mid) * static_cast<std::size_t>(threads) < total * static_cast<std::size_t>(t))
+      if (cost_below[mid] * static_cast<std::size_t>(threads) < total * static_cast<std::size_t>(t))
         lo = mid + 1;
       else
         hi = mid;
@@ -334,12 +335,12 @@ RowBlock balanced_block(int count, CostBelow cost_below, int thread, int threads
   return {boundary(thread), boundary(thread + 1)};
 }
 
-// The cost of the cells of rows 0 .. y - 1: a free cell costing 1 and a covered one
-// kCoveredCellCost, so that the beads along the bottom wall do not load one thread alone.
-// Any split gives the same results: each row's totals are its own.
-std::size_t cost_below_row(const CoveredCells& covered, int nx, int y) {
-  return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx) +
-         (kCoveredCellCost - 1) * covered.cells_below_row(y);
+// What row y costs the kernel: a free cell 1 and a covered one kCoveredCellCost, so that the
+// beads along the bottom wall do not load one thread alone. Any split gives the same results:
+// each row's totals are its own.
+std::size_t row_cost(const CoveredCells& covered, int nx, int y) {
+  return static_cast<std::size_t>(nx) +
+         (kCoveredCellCost - 1) * (covered.cells_below_row(y + 1) - covered.cells_below_row(y));
 }
 
 // Calls collide(first, end) for each range of consecutive rows in `rows` (increasing).
@@ -563,62 +564,26 @@ void FluidSolver::initialize_equilibrium(std::span<const double> rho, std::span<
   streamed_in_place_ = false;
 }
 
-namespace {
-
-// A step's lattice pass, its inputs and its kernel, as the solver's state sets them.
-template <class Real>
-struct PreparedPass {
-  LatticePass<Real> pass;
-  KernelInputs inputs;
-  RowsKernel<Real> kernel;
-};
-template <class Real>
-PreparedPass<Real> prepare_pass(BasicLbmField<Real>& lattice, BasicLbmField<Real>& next,
-                                StreamingScheme streaming, bool streamed_in_place,
-                                BoundaryY boundary, const CollisionParameters& collision,
-                                const CoveredCells& covered, const std::vector<RowRelaxation>& rows,
-                                double accel_x, double accel_y,
-                                std::span<const double> wall_ax_bottom,
-                                std::span<const double> wall_ax_top) {
-  LatticePass<Real> pass{PassKind::kPull, &lattice, &next};
-  if (streaming == StreamingScheme::kAa)
-    pass = {streamed_in_place ? PassKind::kAaLocal : PassKind::kAaNeighbour, &lattice, &lattice};
-  const double cs = collision.smagorinsky_constant;
-  const KernelInputs k{boundary, covered.weighting(), rows.data(), 18.0 * cs * cs, accel_x,
-                       accel_y,  wall_ax_bottom,      wall_ax_top};
-  return {pass, k, rows_kernel<Real>(collision.op, cs != 0.0, k)};
-}
-
-}  // namespace
-
 template <class Real>
 void FluidSolver::collide_rows_on(BasicLbmField<Real>& lattice, BasicLbmField<Real>& next,
                                   RowSet set) {
-  const PreparedPass<Real> p =
-      prepare_pass(lattice, next, streaming_, streamed_in_place_, boundary_, collision_, covered_,
-                   rows_, accel_x_, accel_y_, wall_ax_bottom_, wall_ax_top_);
-  const int nx = lattice.nx(), ny = lattice.ny();
+  LatticePass<Real> pass{PassKind::kPull, &lattice, &next};
+  if (streaming_ == StreamingScheme::kAa)
+    pass = {streamed_in_place_ ? PassKind::kAaLocal : PassKind::kAaNeighbour, &lattice, &lattice};
+  const double cs = collision_.smagorinsky_constant;
+  const KernelInputs k{boundary_, covered_.weighting(), rows_.data(), 18.0 * cs * cs, accel_x_,
+                       accel_y_,  wall_ax_bottom_,      wall_ax_top_};
+  const RowsKernel<Real> kernel = rows_kernel<Real>(collision_.op, cs != 0.0, k);
   const auto collide = [&](int first, int end) {
-    p.kernel(p.pass, p.inputs, covered_, row_totals_.data(), first, end);
+    kernel(pass, k, covered_, row_totals_.data(), first, end);
   };
-  if (set == RowSet::kAll) {
-#pragma omp parallel
-    {
-      const RowBlock block = balanced_block(
-          ny, [&](int y) { return cost_below_row(covered_, nx, y); }, omp_get_thread_num(),
-          omp_get_num_threads());
-      collide(block.first, block.end);
-    }
-    return;
-  }
-  const bool want_covered = set == RowSet::kCovered;
+  const int nx = lattice.nx(), ny = lattice.ny();
   set_rows_.clear();
   set_cost_below_.assign(1, 0);
   for (int y = 0; y < ny; ++y) {
-    if (covered_.row_runs(y).empty() == want_covered) continue;
+    if (set != RowSet::kAll && covered_.row_runs(y).empty() == (set == RowSet::kCovered)) continue;
     set_rows_.push_back(y);
-    set_cost_below_.push_back(set_cost_below_.back() + cost_below_row(covered_, nx, y + 1) -
-                              cost_below_row(covered_, nx, y));
+    set_cost_below_.push_back(set_cost_below_.back() + row_cost(covered_, nx, y));
   }
   const std::span<const int> rows = set_rows_;
   if (set == RowSet::kFree) {
@@ -627,9 +592,8 @@ void FluidSolver::collide_rows_on(BasicLbmField<Real>& lattice, BasicLbmField<Re
   }
 #pragma omp parallel
   {
-    const RowBlock block = balanced_block(
-        static_cast<int>(rows.size()), [&](int i) { return set_cost_below_[i]; },
-        omp_get_thread_num(), omp_get_num_threads());
+    const RowBlock block =
+        balanced_block(set_cost_below_, omp_get_thread_num(), omp_get_num_threads());
     for_each_row_range(rows.subspan(block.first, block.end - block.first), collide);
   }
 }

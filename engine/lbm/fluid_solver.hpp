@@ -81,10 +81,12 @@ class FluidSolver {
   // One stream_collide() in two parts, for a time step that runs the particles' work beside
   // the fluid's free rows: collide_covered_rows() collides every row that holds a covered cell,
   // on the threads of its own parallel region, and returns their totals (a coupling may then
-  // read their momentum), and
-  // collide_free_rows() every other row, on the calling thread, which may run beside anything
-  // that neither writes the fluid nor maps its covered cells anew. Then row_pass_totals() sums
-  // the rows as stream_collide() returns them, bit for bit, and finish_step() follows.
+  // read their momentum); collide_free_rows() collides every other row on the calling thread.
+  // Each part once, one after the other, in either order; while the free rows run, another
+  // thread may read the covered cells' inputs and momentum, but nothing else of the fluid (the
+  // pass writes populations in place under AA) and must not map the covered cells anew. Then
+  // row_pass_totals() sums the rows as stream_collide() returns them, bit for bit, and
+  // finish_step() follows.
   FluidStepTotals collide_covered_rows();
   void collide_free_rows();
   FluidStepTotals row_pass_totals() const;
@@ -95,7 +97,7 @@ class FluidSolver {
   void set_row_relaxation(std::span<const double> tau0);
   std::span<const double> row_relaxation() const { return row_tau0_; }
 
-  // Per-row sums of the last stream_collide() (mass and momentum of the
+  // Per-row sums of the last pass, whole or in parts (mass and momentum of the
   // streamed moments, before the covered cells' solid term).
   std::span<const FluidStepTotals> row_totals() const { return row_totals_; }
 

@@ -6,7 +6,7 @@
 
 namespace pf::lbm {
 
-bool part_is_sane(const FluidStepTotals& part, const SaneRange& range) {
+bool partial_totals_are_sane(const FluidStepTotals& part, const SaneRange& range) {
   return std::isfinite(part.mass) && part.max_speed2 < range.max_speed * range.max_speed &&
          std::isfinite(part.momentum_x) && std::isfinite(part.momentum_y);
 }
@@ -15,7 +15,7 @@ bool totals_are_sane(const FluidStepTotals& totals, double cells, const SaneRang
   const double mean_density = totals.mass / cells;
   // NaN anywhere makes the sums NaN and these comparisons false.
   return mean_density > range.min_density && mean_density < range.max_density &&
-         part_is_sane(totals, range);
+         partial_totals_are_sane(totals, range);
 }
 
 bool find_insane_cell(const FluidSolver& solver, const SaneRange& range, int& x, int& y,

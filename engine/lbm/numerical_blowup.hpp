@@ -31,9 +31,10 @@ class NumericalBlowup : public std::runtime_error {
   int y_;
 };
 
-// True when the totals of some of the kernel's rows show no sign of trouble that a part can show
-// (finite sums, speeds in range): a part that fails it fails totals_are_sane() in the totals.
-bool part_is_sane(const FluidStepTotals& part, const SaneRange& range);
+// True when the totals of some of the kernel's rows show no sign of trouble that part of the
+// lattice can show (finite sums, speeds in range): rows that fail it make the whole lattice's
+// totals fail totals_are_sane().
+bool partial_totals_are_sane(const FluidStepTotals& part, const SaneRange& range);
 
 // True when the kernel's totals show no sign of trouble (cheap, every step).
 bool totals_are_sane(const FluidStepTotals& totals, double cells, const SaneRange& range);

@@ -408,7 +408,7 @@ void Simulation::step_particles_beside_free_rows() {
   // The particles read only the covered rows' momentum. Rows that show trouble make the whole
   // step's check below fail too, and it reports the fluid's blow-up, not what the particles
   // would have made of its loads.
-  const bool loads_sane = lbm::part_is_sane(covered_rows, config_.sane_range);
+  const bool loads_sane = lbm::partial_totals_are_sane(covered_rows, config_.sane_range);
   const auto particles = [&] {
     if (!loads_sane) return;
     {
@@ -433,6 +433,10 @@ void Simulation::step_particles_beside_free_rows() {
   }
   const lbm::FluidStepTotals totals = fluid_.row_pass_totals();
   check_fluid(totals);
+  if (!loads_sane)
+    throw std::logic_error(
+        "Simulation::step: the covered rows' totals failed their check but the whole pass's did "
+        "not (lbm::partial_totals_are_sane must imply totals_are_sane)");
   if (failure) std::rethrow_exception(failure);
   last_bulk_velocity_ = totals.momentum_x / totals.mass;
   map_particles();

@@ -87,7 +87,9 @@ class Simulation {
   // throws std::logic_error otherwise); other layouts start alike either way.
   explicit Simulation(const SimulationConfig& config, InitialBed bed = InitialBed::kSettled);
 
-  // One LBM step: the ordered phases of docs/method.md section 6.
+  // One LBM step: the ordered phases of docs/method.md section 6. A step that throws (a
+  // numerical blow-up, lbm::NumericalBlowup) may leave the run state part-way through it: report
+  // the failure and do not step the simulation again.
   void step();
   // Diagnostics that are sampled each output interval (particle statistics).
   void sample_particles();

@@ -2,11 +2,11 @@
 // parts, which Simulation::step runs with a bed's DEM beside the free rows. Every row's
 // collision reads only the step's pre-collision state and writes only its own slots (pull: the
 // other lattice; AA: the slots it read), and the totals are summed per row and then over rows
-// in order, so the two parts, in either order and on one thread or several, give the same
-// populations, covered-cell momenta and totals as the whole pass, bit for bit: for both
-// streaming schemes (three steps, so both AA parities), float64 and float32 storage, walls with
-// covered cells on the wall rows and rows without any, and the covered rows' own totals equal
-// to their rows' sum.
+// in order, so the two parts (the covered rows split between two threads) give the same
+// populations, covered-cell momenta and totals as the whole pass, bit for bit: covered rows
+// first under AA, pull, float32 storage and slip walls with a wall stress (the wall model's
+// kernel), and free rows first under AA; three steps, so both AA parities; covered cells on the
+// wall rows and rows without any; and the covered rows' own totals equal to their rows' sum.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -23,13 +23,22 @@ namespace {
 
 constexpr int kColumns = 61, kRows = 12;
 
-FluidSolver solver_with_perturbed_state(StreamingScheme streaming, PopulationPrecision precision) {
+FluidSolver solver_with_perturbed_state(StreamingScheme streaming, PopulationPrecision precision,
+                                        BoundaryY boundary) {
   CollisionParameters p;
   p.op = CollisionOperator::kRegularized;
   p.tau0 = 0.52;
   p.smagorinsky_constant = 0.14;
-  FluidSolver solver(kColumns, kRows, p, BoundaryY::kWalls, streaming, precision);
+  FluidSolver solver(kColumns, kRows, p, boundary, streaming, precision);
   solver.set_body_acceleration(2e-6, -1e-6);
+  if (boundary == BoundaryY::kSlipWalls) {
+    std::vector<double> bottom(kColumns), top(kColumns);
+    for (int x = 0; x < kColumns; ++x) {
+      bottom[x] = -1e-5 * (1.0 + 0.01 * x);
+      top[x] = -2e-5 * (1.0 - 0.005 * x);
+    }
+    solver.set_wall_acceleration(bottom, top);
+  }
   solver.restore_post_collision_populations(perturbed_equilibrium_state(kColumns, kRows, 3));
   return solver;
 }
@@ -59,8 +68,8 @@ void expect_same_totals(const FluidStepTotals& a, const FluidStepTotals& b) {
 }
 
 void expect_parts_equal_whole(StreamingScheme streaming, PopulationPrecision precision,
-                              bool free_rows_first) {
-  FluidSolver whole = solver_with_perturbed_state(streaming, precision);
+                              bool free_rows_first, BoundaryY boundary = BoundaryY::kWalls) {
+  FluidSolver whole = solver_with_perturbed_state(streaming, precision, boundary);
   cover_some_rows(whole);
   FluidSolver parts = whole;
   for (int step = 0; step < 3; ++step) {
@@ -115,6 +124,10 @@ TEST_F(SplitPass, CoveredRowsThenFreeRowsAreTheWholePassPull) {
 }
 TEST_F(SplitPass, CoveredRowsThenFreeRowsAreTheWholePassFloat32) {
   expect_parts_equal_whole(StreamingScheme::kAa, PopulationPrecision::kFloat32, false);
+}
+TEST_F(SplitPass, CoveredRowsThenFreeRowsAreTheWholePassUnderAWallStress) {
+  expect_parts_equal_whole(StreamingScheme::kAa, PopulationPrecision::kFloat64, false,
+                           BoundaryY::kSlipWalls);
 }
 
 }  // namespace

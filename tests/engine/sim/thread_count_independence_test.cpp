@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/dem/disk.hpp"
 #include "engine/imb/imb_coupling.hpp"
 #include "engine/lbm/numerical_blowup.hpp"
 #include "tests/engine/sim/sim_test_configs.hpp"
@@ -50,7 +51,8 @@ SimulationConfig bed_row_under_wall_model() {
 }
 
 // Forty beads in two rows along the bottom wall, under the wall model: more than the 32 bodies
-// above which the map traces on the threads, and the DEM then runs beside the wall model.
+// above which the map traces on the threads, and the DEM then runs beside the fluid's free rows
+// and the wall model.
 SimulationConfig forty_beads_under_wall_model() {
   SimulationConfig c = six_disks();
   c.fluid.wall_model = lbm::WallModel::kMixingLength;
@@ -114,10 +116,21 @@ struct BlowUp {
   std::string message;
 };
 
+// Sets the OpenMP thread count for its lifetime, and restores it however the scope ends.
+class ThreadCountForScope {
+ public:
+  explicit ThreadCountForScope(int threads) { omp_set_num_threads(threads); }
+  ~ThreadCountForScope() { omp_set_num_threads(available_); }
+  ThreadCountForScope(const ThreadCountForScope&) = delete;
+  ThreadCountForScope& operator=(const ThreadCountForScope&) = delete;
+
+ private:
+  int available_ = omp_get_max_threads();
+};
+
 // The blow-up that c's run meets within ten steps, on `threads` threads.
 BlowUp blow_up_on(const SimulationConfig& c, int threads) {
-  const int available = omp_get_max_threads();
-  omp_set_num_threads(threads);
+  const ThreadCountForScope scope(threads);
   BlowUp blow_up;
   try {
     Simulation sim(c);
@@ -126,7 +139,6 @@ BlowUp blow_up_on(const SimulationConfig& c, int threads) {
   } catch (const lbm::NumericalBlowup& e) {
     blow_up = {e.step(), e.what()};
   }
-  omp_set_num_threads(available);
   return blow_up;
 }
 
@@ -172,6 +184,24 @@ TEST(ThreadCountIndependence, AFluidBlowUpInABedTracedOnTheThreadsIsTheFluidsOnO
   dense.sane_range.min_density = 1.5;
   dense.sane_range.max_density = 3.0;
   expect_same_blow_up_at_step_one(dense, "numerical blow-up");
+}
+
+// Covered rows that show trouble keep a bed's particles from moving on their loads at all (on two
+// threads, where the DEM would otherwise run beside the fluid's free rows): after the fluid's
+// blow-up at step 1 the beads are where they started.
+TEST(ThreadCountIndependence, CoveredRowsThatShowTroubleKeepABedsParticlesStill) {
+  const ThreadCountForScope scope(2);
+  SimulationConfig c = forty_beads_under_wall_model();
+  c.sane_range.max_speed = 1e-6;
+  Simulation sim(c);
+  std::vector<dem::Disk> before(sim.particles()->disks().begin(), sim.particles()->disks().end());
+  EXPECT_THROW(sim.step(), lbm::NumericalBlowup);
+  const auto after = sim.particles()->disks();
+  ASSERT_EQ(after.size(), before.size());
+  for (std::size_t k = 0; k < after.size(); ++k) {
+    EXPECT_EQ(after[k].position_m, before[k].position_m) << "bead " << k;
+    EXPECT_EQ(after[k].velocity_m_s, before[k].velocity_m_s) << "bead " << k;
+  }
 }
 
 }  // namespace
