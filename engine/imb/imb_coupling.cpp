@@ -1,6 +1,8 @@
 // Immersed moving boundary coupling (see imb_coupling.hpp).
 #include "engine/imb/imb_coupling.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -42,12 +44,12 @@ void sort_unique(std::vector<std::uint32_t>& cells) {
 }
 
 // visit(b) for bodies b = 0 .. n - 1, which must be independent: on the threads of a parallel
-// loop for a large set, and for a small one on the calling thread without entering a parallel
-// region at all (an `if` clause still starts one, which costs the few saltating beads' map a
-// measurable share: bench/README.md, 2026-12-18).
+// loop for a large set, and for a small one or on one thread on the calling thread without
+// entering a parallel region at all (an `if` clause still starts one, which costs the few
+// saltating beads' map a measurable share: bench/README.md, 2026-12-18).
 template <class Visit>
 void for_each_body(std::size_t n, Visit&& visit) {
-  if (ImbCoupling::traces_in_parallel(n)) {
+  if (ImbCoupling::traces_in_parallel(n) && omp_get_max_threads() > 1) {
 #pragma omp parallel for schedule(static)
     for (std::size_t b = 0; b < n; ++b) visit(b);
   } else {

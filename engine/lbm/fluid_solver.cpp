@@ -586,7 +586,9 @@ void FluidSolver::collide_rows_on(BasicLbmField<Real>& lattice, BasicLbmField<Re
     set_cost_below_.push_back(set_cost_below_.back() + row_cost(covered_, nx, y));
   }
   const std::span<const int> rows = set_rows_;
-  if (set == RowSet::kFree) {
+  // One thread collides in place of a team of one: entering a parallel region costs a
+  // microsecond or two a step even then.
+  if (set == RowSet::kFree || omp_get_max_threads() == 1) {
     for_each_row_range(rows, collide);
     return;
   }
