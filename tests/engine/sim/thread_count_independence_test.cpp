@@ -65,8 +65,20 @@ SimulationConfig forty_beads_under_wall_model() {
   return c;
 }
 
+// Sets the OpenMP thread count for its lifetime, and restores it however the scope ends.
+class ThreadCountForScope {
+ public:
+  explicit ThreadCountForScope(int threads) { omp_set_num_threads(threads); }
+  ~ThreadCountForScope() { omp_set_num_threads(available_); }
+  ThreadCountForScope(const ThreadCountForScope&) = delete;
+  ThreadCountForScope& operator=(const ThreadCountForScope&) = delete;
+
+ private:
+  int available_ = omp_get_max_threads();
+};
+
 RunResult run_with_threads(const SimulationConfig& c, int threads) {
-  omp_set_num_threads(threads);
+  const ThreadCountForScope scope(threads);
   Simulation sim(c);
   for (int s = 0; s < 200; ++s) sim.step();
   return {sim.fluid().post_collision_populations(), sim.last_loads()};
@@ -83,20 +95,16 @@ void expect_identical(const RunResult& one, const RunResult& other) {
 }
 
 TEST(ThreadCountIndependence, CoupledRunIsBitIdenticalOnOneAndTwoThreads) {
-  const int available = omp_get_max_threads();
   const RunResult one = run_with_threads(six_disks(), 1);
   const RunResult two = run_with_threads(six_disks(), 2);
-  omp_set_num_threads(available);
   expect_identical(one, two);
 }
 
 // The run of c on one, two and three threads, each against the first.
 void expect_identical_on_one_two_and_three_threads(const SimulationConfig& c) {
-  const int available = omp_get_max_threads();
   const RunResult one = run_with_threads(c, 1);
   const RunResult two = run_with_threads(c, 2);
   const RunResult three = run_with_threads(c, 3);
-  omp_set_num_threads(available);
   expect_identical(one, two);
   expect_identical(one, three);
 }
@@ -114,18 +122,6 @@ TEST(ThreadCountIndependence, ABedTracedOnTheThreadsIsBitIdenticalOnOneTwoAndThr
 struct BlowUp {
   long step = 0;
   std::string message;
-};
-
-// Sets the OpenMP thread count for its lifetime, and restores it however the scope ends.
-class ThreadCountForScope {
- public:
-  explicit ThreadCountForScope(int threads) { omp_set_num_threads(threads); }
-  ~ThreadCountForScope() { omp_set_num_threads(available_); }
-  ThreadCountForScope(const ThreadCountForScope&) = delete;
-  ThreadCountForScope& operator=(const ThreadCountForScope&) = delete;
-
- private:
-  int available_ = omp_get_max_threads();
 };
 
 // The blow-up that c's run meets within ten steps, on `threads` threads.
