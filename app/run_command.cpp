@@ -10,11 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "app/atomic_file.hpp"
+#include "app/background_film_recorder.hpp"
 #include "app/drawing.hpp"
 #include "app/frame_adapter.hpp"
 #include "app/mpi_session.hpp"
@@ -55,7 +56,28 @@ class RunOutputs {
         segment_ = resumed->video_segment + 1;
         files.video_stem = fmt::format("{}.part{}", scene.name, segment_ + 1);
       }
-      recorder_ = make_film_recorder(out_dir, scene.name, o, files);
+      // With a core to spare, the frames are drawn beside the time loop (its results are the
+      // same for any thread count); on one thread the loop waits for each.
+      threads_ = omp_get_max_threads();
+      if (threads_ > 1 && drawing_available()) {
+        auto background = std::make_unique<BackgroundFilmRecorder>(
+            [=, name = scene.name] { return make_film_recorder(out_dir, name, o, files); });
+        background_ = background.get();
+        recorder_ = std::move(background);
+      } else {
+        recorder_ = make_film_recorder(out_dir, scene.name, o, files);
+      }
+    }
+  }
+
+  // Before each step: while a frame is drawn, the step runs on one thread fewer, so that the
+  // drawing has a core of its own instead of every thread of the step waiting on a core it shares.
+  void share_cores_with_drawing() {
+    if (!background_) return;
+    const int threads = background_->drawing() ? threads_ - 1 : threads_;
+    if (threads != step_threads_) {
+      omp_set_num_threads(threads);
+      step_threads_ = threads;
     }
   }
 
@@ -69,6 +91,7 @@ class RunOutputs {
   }
 
   void finish() {
+    if (background_) omp_set_num_threads(threads_);
     if (recorder_) recorder_->finish();
   }
   long frames() const { return recorder_ ? recorder_->frames_recorded() : 0; }
@@ -91,6 +114,9 @@ class RunOutputs {
   std::optional<BedRecorder> bed_;
   FrameAdapter adapter_;
   std::unique_ptr<FilmRecorder> recorder_;
+  BackgroundFilmRecorder* background_ = nullptr;  // recorder_, when it draws beside the loop
+  int threads_ = 1;                               // the run's threads
+  int step_threads_ = 0;                          // as last set for a step (0: not yet)
   int segment_ = 0;
 };
 
@@ -231,6 +257,7 @@ int run_command(const RunRequest& request) {
     ProgressReporter progress(total_steps, scene.run.duration_s, cells, request.quiet);
     if (!request.resume) outputs->record(*simulation, true);
     while (simulation->step_count() < total_steps) {
+      outputs->share_cores_with_drawing();
       simulation->step();
       const long step = simulation->step_count();
       if (cadence.is_sample_step(step)) outputs->record(*simulation, cadence.is_frame_step(step));

@@ -103,12 +103,14 @@ TEST(CliCheckpoint, SigintLeavesAPlayableRunThatResumeCompletesBitIdentically) {
 // output.frame_interval_s = 2 x output.interval_s through a stop and a resume: frames at every
 // second sample of the whole run (t = 0, 4, ..., 48 ms: 13), numbered on from where the stop
 // left them, each the same picture as the uninterrupted run's frame of that number, and the
-// same VTK collection.
-TEST(CliCheckpoint, ResumeKeepsTheFrameCadenceAndNumbering) {
-  const std::string scene = write_temp_file("survive_frames.yaml", kScene);
+// same VTK collection. The stopped run and its resume run on `threads` threads, the
+// uninterrupted one on the environment's.
+void expect_resume_keeps_the_frame_cadence_and_numbering(const std::string& threads) {
+  const std::string scene = write_temp_file("survive_frames_" + threads + ".yaml", kScene);
   const std::string cadence = " --set output.frame_interval_s=0.004 --set output.png_frames=true "
                               "--set output.video=false --set output.vtk=true";
-  const std::string straight = fresh_dir("frames_straight"), stopped = fresh_dir("frames_stopped");
+  const std::string straight = fresh_dir("frames_straight_" + threads),
+                    stopped = fresh_dir("frames_stopped_" + threads);
   ASSERT_EQ(run_pipeflow("run " + scene + " --quiet --out " + straight + cadence).exit_code, 0);
   const long kFrames = 13;
   ASSERT_EQ(nlohmann::json::parse(read_text(straight + "/summary.json"))["frames"], kFrames);
@@ -116,7 +118,8 @@ TEST(CliCheckpoint, ResumeKeepsTheFrameCadenceAndNumbering) {
   const int stop = testing::run_and_interrupt(
       pipeflow_binary(),
       {"run", scene, "--out", stopped, "--quiet", "--set", "output.frame_interval_s=0.004", "--set",
-       "output.png_frames=true", "--set", "output.video=false", "--set", "output.vtk=true"},
+       "output.png_frames=true", "--set", "output.video=false", "--set", "output.vtk=true", "--set",
+       "run.threads=" + threads},
       stopped + "/particles.csv", 12);
   ASSERT_EQ(stop, 130);
   const long first_part = nlohmann::json::parse(read_text(stopped + "/summary.json"))["frames"];
@@ -138,6 +141,16 @@ TEST(CliCheckpoint, ResumeKeepsTheFrameCadenceAndNumbering) {
   EXPECT_EQ(read_text(stopped + "/vtk/survive.pvd"), read_text(straight + "/vtk/survive.pvd"));
   EXPECT_EQ(read_text(stopped + "/vtk/survive_fluid_000000.vti"),
             read_text(straight + "/vtk/survive_fluid_000000.vti"));
+}
+
+TEST(CliCheckpoint, ResumeKeepsTheFrameCadenceAndNumbering) {
+  expect_resume_keeps_the_frame_cadence_and_numbering("1");
+}
+
+// On two threads the frames are drawn beside the time loop: the stop's checkpoint must count
+// only the frames on disk, and the resumed run number on from them.
+TEST(CliCheckpoint, ResumeKeepsTheFrameCadenceAndNumberingWithFramesDrawnBesideTheLoop) {
+  expect_resume_keeps_the_frame_cadence_and_numbering("2");
 }
 
 TEST(CliCheckpoint, CheckpointOfAnotherSceneIsRefused) {

@@ -1,6 +1,7 @@
 // `pipeflow run` end to end on a small water-only scene: outputs exist and hold
 // what the scene asked for; --set reaches the engine; output.frame_interval_s renders every n-th
-// sample of the validation scene and a value that is no multiple stops the run.
+// sample of the validation scene and a value that is no multiple stops the run; a film drawn
+// beside the time loop on two threads is the one-thread run's.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -92,6 +93,43 @@ TEST(CliRun, FramesEveryFrameIntervalAndCsvRowsEveryOutputInterval) {
   const auto echo = nlohmann::json::parse(read_text(out + "/scene.json"));
   EXPECT_DOUBLE_EQ(echo["output"]["frame_interval_s"].get<double>(), 0.002);
   EXPECT_DOUBLE_EQ(echo["output"]["interval_s"].get<double>(), 0.001);
+}
+
+// On two threads the frames are drawn beside the time loop (app/background_film_recorder.hpp),
+// which runs on one thread while a frame is drawn: the run must write what a one-thread run
+// writes, byte for byte (the CSVs, every PNG and VTK file, the MP4). Only the summary (wall
+// times) and the scene echo (run.threads) differ.
+TEST(CliRun, AFilmDrawnBesideTheTimeLoopOnTwoThreadsIsTheOneThreadRunsByteForByte) {
+  const auto run_on = [](int threads) {
+    const std::string out =
+        std::string(PIPEFLOW_BINARY_DIR) + "/tests/film_beside_loop_" + std::to_string(threads);
+    std::filesystem::remove_all(out);
+    const auto r = run_pipeflow(std::string("run ") + PIPEFLOW_SOURCE_DIR +
+                                "/scenes/validation.yaml --quiet --out " + out +
+                                " --set run.duration_s=0.004 --set output.interval_s=0.001"
+                                " --set output.png_frames=true --set output.video=true"
+                                " --set output.vtk=true --set run.threads=" +
+                                std::to_string(threads));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return out;
+  };
+  const std::string one = run_on(1), two = run_on(2);
+  int compared = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(one)) {
+    if (!entry.is_regular_file()) continue;
+    const std::filesystem::path relative = std::filesystem::relative(entry.path(), one);
+    if (relative == "summary.json" || relative == "scene.json") continue;
+    const std::filesystem::path other = std::filesystem::path(two) / relative;
+    ASSERT_TRUE(std::filesystem::exists(other)) << relative;
+    EXPECT_TRUE(read_text(entry.path().string()) == read_text(other.string()))
+        << relative << " differs";
+    ++compared;
+  }
+  // flow.csv, particles.csv, the MP4, 5 PNGs and per frame a .vti and a .vtp, and the .pvd.
+  EXPECT_EQ(files_in(two + "/frames", "frame_", ".png"), 5);
+  EXPECT_GE(compared, 3 + 5 + 2 * 5 + 1);
+  const auto summary = nlohmann::json::parse(read_text(two + "/summary.json"));
+  EXPECT_EQ(summary["frames"], 5);
 }
 
 TEST(CliRun, AFrameIntervalThatIsNoMultipleStopsTheRunBeforeAnyStep) {

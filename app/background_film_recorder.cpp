@@ -1,0 +1,140 @@
+// A film drawn beside the time loop (see background_film_recorder.hpp).
+#include "app/background_film_recorder.hpp"
+
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace pf::app {
+
+// A frame that owns its fields: FrameData's spans point into the adapter's buffers (or the
+// coupling's), which the next step overwrites.
+struct BackgroundFilmRecorder::OwnedFrame {
+  explicit OwnedFrame(const render::FrameData& source)
+      : frame(source),
+        ux(source.ux_m_s.begin(), source.ux_m_s.end()),
+        uy(source.uy_m_s.begin(), source.uy_m_s.end()),
+        density(source.density_kg_m3.begin(), source.density_kg_m3.end()),
+        solid_fraction(source.solid_fraction.begin(), source.solid_fraction.end()) {
+    frame.ux_m_s = ux;
+    frame.uy_m_s = uy;
+    frame.density_kg_m3 = density;
+    frame.solid_fraction = solid_fraction;
+  }
+  OwnedFrame(const OwnedFrame&) = delete;
+  OwnedFrame& operator=(const OwnedFrame&) = delete;
+
+  render::FrameData frame;
+  std::vector<double> ux, uy, density, solid_fraction;
+};
+
+BackgroundFilmRecorder::BackgroundFilmRecorder(Factory make_recorder)
+    : thread_([this, make = std::move(make_recorder)] { draw_frames(make); }) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return made_; });
+  if (error_) {
+    std::exception_ptr error = take_error();
+    lock.unlock();
+    thread_.join();
+    std::rethrow_exception(error);
+  }
+}
+
+BackgroundFilmRecorder::~BackgroundFilmRecorder() {
+  try {
+    finish();
+  } catch (...) {  // NOLINT(bugprone-empty-catch): a destructor reports nothing; finish() does
+  }
+}
+
+void BackgroundFilmRecorder::draw_frames(const Factory& make_recorder) {
+  std::unique_ptr<FilmRecorder> recorder;
+  try {
+    recorder = make_recorder();
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    error_ = std::current_exception();
+  }
+  {
+    std::lock_guard lock(mutex_);
+    made_ = true;
+    if (recorder) frames_ = recorder->frames_recorded();
+  }
+  changed_.notify_all();
+  if (!recorder) return;
+  for (;;) {
+    std::unique_ptr<OwnedFrame> frame;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [this] { return handed_over_ != nullptr || closing_; });
+      if (!handed_over_) break;  // closing, and every frame drawn
+      frame = std::move(handed_over_);
+    }
+    std::exception_ptr failure;
+    try {
+      recorder->record(frame->frame);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    {
+      std::lock_guard lock(mutex_);
+      if (failure && !error_) error_ = std::move(failure);
+      frames_ = recorder->frames_recorded();
+      drawing_ = false;
+    }
+    changed_.notify_all();
+  }
+  std::exception_ptr failure;
+  try {
+    recorder->finish();
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  recorder.reset();
+  std::lock_guard lock(mutex_);
+  if (failure && !error_) error_ = std::move(failure);
+}
+
+std::exception_ptr BackgroundFilmRecorder::take_error() {
+  std::exception_ptr error;
+  error.swap(error_);
+  return error;
+}
+
+void BackgroundFilmRecorder::record(const render::FrameData& frame) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return !drawing_; });
+  if (std::exception_ptr error = take_error()) std::rethrow_exception(error);
+  if (closing_) throw std::logic_error("BackgroundFilmRecorder::record after finish()");
+  lock.unlock();
+  auto copy = std::make_unique<OwnedFrame>(frame);  // outside the lock: the thread may report
+  lock.lock();
+  handed_over_ = std::move(copy);
+  drawing_ = true;
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void BackgroundFilmRecorder::finish() {
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  std::lock_guard lock(mutex_);
+  if (std::exception_ptr error = take_error()) std::rethrow_exception(error);
+}
+
+long BackgroundFilmRecorder::frames_recorded() const {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return !drawing_; });
+  return frames_;
+}
+
+bool BackgroundFilmRecorder::drawing() const {
+  std::lock_guard lock(mutex_);
+  return drawing_;
+}
+
+}  // namespace pf::app
