@@ -408,12 +408,18 @@ int bench_command(const BenchRequest& request) {
           fmt::print("  frame: not measured, this build has no renderer\n");
           continue;
         }
+        // A run on two or more threads draws its frames beside the time loop, which meanwhile
+        // steps on one thread fewer (app/background_film_recorder.hpp): less than this.
         fmt::print(
             "  frame {}x{}: render {:.1f} ms + PNG {:.1f} ms + encode {:.1f} ms = {:.1f} ms; "
-            "at the scene's frame interval rendering adds {:.0f}% to the run\n",
+            "at the scene's frame interval, drawn in the time loop, rendering adds {:.0f}% to the "
+            "run{}\n",
             c["frame_width"].get<int>(), c["frame_height"].get<int>(), c["render_ms"].get<double>(),
             c["png_ms"].get<double>(), c["encode_ms"].get<double>(), c["frame_ms"].get<double>(),
-            100 * c["render_overhead_at_output_interval"].get<double>());
+            100 * c["render_overhead_at_output_interval"].get<double>(),
+            t > 1 ? " (a run on this many threads draws it beside the loop, which steps on one "
+                    "thread fewer meanwhile)"
+                  : "");
         if (c.contains("teaching_frame_ms"))
           fmt::print(
               "  teaching preset frame {}x{}: {:.1f} ms; it adds {:.1f}% to the run's wall "
