@@ -31,7 +31,7 @@ struct BackgroundFilmRecorder::OwnedFrame {
 BackgroundFilmRecorder::BackgroundFilmRecorder(Factory make_recorder)
     : thread_([this, make = std::move(make_recorder)] { draw_frames(make); }) {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return made_; });
+  changed_.wait(lock, [this] { return startup_done_; });
   if (error_) {
     std::exception_ptr error = take_error();
     lock.unlock();
@@ -57,7 +57,7 @@ void BackgroundFilmRecorder::draw_frames(const Factory& make_recorder) {
   }
   {
     std::lock_guard lock(mutex_);
-    made_ = true;
+    startup_done_ = true;
     if (recorder) frames_ = recorder->frames_recorded();
   }
   changed_.notify_all();
@@ -70,6 +70,8 @@ void BackgroundFilmRecorder::draw_frames(const Factory& make_recorder) {
       if (!handed_over_) break;  // closing, and every frame drawn
       frame = std::move(handed_over_);
     }
+    // Moved, not copied, into error_: the exception is then released by the thread that takes
+    // it, not by this one while the other may still read it.
     std::exception_ptr failure;
     try {
       recorder->record(frame->frame);
@@ -80,7 +82,7 @@ void BackgroundFilmRecorder::draw_frames(const Factory& make_recorder) {
       std::lock_guard lock(mutex_);
       if (failure && !error_) error_ = std::move(failure);
       frames_ = recorder->frames_recorded();
-      drawing_ = false;
+      frame_in_hand_ = false;
     }
     changed_.notify_all();
   }
@@ -103,16 +105,25 @@ std::exception_ptr BackgroundFilmRecorder::take_error() {
 
 void BackgroundFilmRecorder::record(const render::FrameData& frame) {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return !drawing_; });
+  changed_.wait(lock, [this] { return !frame_in_hand_; });
   if (std::exception_ptr error = take_error()) std::rethrow_exception(error);
   if (closing_) throw std::logic_error("BackgroundFilmRecorder::record after finish()");
-  lock.unlock();
-  auto copy = std::make_unique<OwnedFrame>(frame);  // outside the lock: the thread may report
-  lock.lock();
-  handed_over_ = std::move(copy);
-  drawing_ = true;
+  // Under the lock: the thread is idle until it is handed this frame.
+  handed_over_ = std::make_unique<OwnedFrame>(frame);
+  frame_in_hand_ = true;
   lock.unlock();
   changed_.notify_all();
+}
+
+void BackgroundFilmRecorder::throw_if_a_frame_failed() {
+  std::lock_guard lock(mutex_);
+  if (std::exception_ptr error = take_error()) std::rethrow_exception(error);
+}
+
+void BackgroundFilmRecorder::wait_for_the_frame_in_hand() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return !frame_in_hand_; });
+  if (std::exception_ptr error = take_error()) std::rethrow_exception(error);
 }
 
 void BackgroundFilmRecorder::finish() {
@@ -126,15 +137,15 @@ void BackgroundFilmRecorder::finish() {
   if (std::exception_ptr error = take_error()) std::rethrow_exception(error);
 }
 
-long BackgroundFilmRecorder::frames_recorded() const {
+long BackgroundFilmRecorder::frames_recorded() const noexcept {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return !drawing_; });
+  changed_.wait(lock, [this] { return !frame_in_hand_; });
   return frames_;
 }
 
 bool BackgroundFilmRecorder::drawing() const {
   std::lock_guard lock(mutex_);
-  return drawing_;
+  return frame_in_hand_;
 }
 
 }  // namespace pf::app

@@ -1,9 +1,11 @@
 // BackgroundFilmRecorder: a run's film drawn on a thread of its own while the time loop steps on
 // (asynchronous in-situ output, as ParaView Catalyst's asynchronous mode and FluidX3D's
 // background image writing do it). Rendering a frame on OSMesa, writing its PNG and encoding it
-// takes tens of milliseconds on one core; with two or more threads the time loop lends that core
-// to the drawing while a frame is drawn (RunOutputs), and the results stay the same bit for bit,
-// as they do for any thread count.
+// takes tens of milliseconds on one core; a 2D run on two or more threads lends that core to
+// the drawing while a frame is drawn (app/drawing_core_loan.hpp), and its results stay the same
+// bit for bit, as they do for any thread count.
+//
+// One caller: the time loop's thread calls every member.
 #pragma once
 
 #include <condition_variable>
@@ -29,16 +31,23 @@ class BackgroundFilmRecorder final : public FilmRecorder {
   BackgroundFilmRecorder(const BackgroundFilmRecorder&) = delete;
   BackgroundFilmRecorder& operator=(const BackgroundFilmRecorder&) = delete;
 
-  // Waits until the frame before is drawn, then copies this one (the adapter's buffers change
-  // with the next step) and returns. Throws, once, the error that an earlier frame met.
+  // Waits until the frame before is drawn, then copies this one (the adapter's buffers and the
+  // coupling's fractions change with the next step) and returns. Throws, once, the error that
+  // an earlier frame met.
   void record(const render::FrameData& frame) override;
+  // Throws, once, the error that a frame met, without waiting: the time loop stops at the step
+  // after a frame failed, as it would have at that frame.
+  void throw_if_a_frame_failed();
+  // Waits for the frame in hand, then throws as throw_if_a_frame_failed(): before a checkpoint,
+  // which must not count a frame that failed, and before the run calls itself completed.
+  void wait_for_the_frame_in_hand();
   // Draws the frame still in hand, closes the video and ends the thread; throws the error that
-  // a frame or the closing met and no record() has thrown yet. Idempotent.
+  // a frame or the closing met and nothing has thrown yet. Idempotent.
   void finish() override;
   // The frames on disk, counting those of the run this one continues: it waits for the frame
   // being drawn, so that a checkpoint never counts a frame that is not written.
-  long frames_recorded() const override;
-  // Whether a frame is being drawn now (the time loop then lends its core).
+  long frames_recorded() const noexcept override;
+  // Whether a frame is handed over or being drawn (the time loop then lends its core).
   bool drawing() const;
 
  private:
@@ -50,11 +59,12 @@ class BackgroundFilmRecorder final : public FilmRecorder {
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   std::unique_ptr<OwnedFrame> handed_over_;  // copied by record(), not yet taken by the thread
-  bool drawing_ = false;                     // a frame handed over or being drawn
-  bool made_ = false;                        // the thread has tried to make its recorder
+  bool frame_in_hand_ = false;               // handed over or being drawn
+  bool startup_done_ = false;                // the thread has made its recorder, or failed to
   bool closing_ = false;                     // finish(): no more frames
   long frames_ = 0;
   std::exception_ptr error_;
+  // Last: the thread starts in the constructor and uses every member above.
   std::thread thread_;
 };
 

@@ -32,7 +32,7 @@ class FilmRecorder {
   // Closes the video; the run's files stay playable whatever happened before.
   virtual void finish() = 0;
   // Counting those of the run this one continues.
-  virtual long frames_recorded() const = 0;
+  virtual long frames_recorded() const noexcept = 0;
 };
 
 // In a build without the renderer, a recorder that records nothing (and counts no frames).

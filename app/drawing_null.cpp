@@ -15,7 +15,7 @@ class NullFilmRecorder final : public FilmRecorder {
   explicit NullFilmRecorder(long first_frame) : frames_(first_frame) {}
   void record(const render::FrameData&) override {}
   void finish() override {}
-  long frames_recorded() const override { return frames_; }
+  long frames_recorded() const noexcept override { return frames_; }
 
  private:
   long frames_;

@@ -26,7 +26,7 @@ class VtkFilmRecorder final : public FilmRecorder {
       : recorder_(out_dir, scene_name, output.render, output.video_options, files) {}
   void record(const render::FrameData& frame) override { recorder_.record(frame); }
   void finish() override { recorder_.finish(); }
-  long frames_recorded() const override { return recorder_.frames_recorded(); }
+  long frames_recorded() const noexcept override { return recorder_.frames_recorded(); }
 
  private:
   render::RunRecorder recorder_;

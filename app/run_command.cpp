@@ -17,6 +17,7 @@
 #include "app/atomic_file.hpp"
 #include "app/background_film_recorder.hpp"
 #include "app/drawing.hpp"
+#include "app/drawing_core_loan.hpp"
 #include "app/frame_adapter.hpp"
 #include "app/mpi_session.hpp"
 #include "app/output_cadence.hpp"
@@ -58,10 +59,12 @@ class RunOutputs {
       }
       // With a core to spare, the frames are drawn beside the time loop (its results are the
       // same for any thread count); on one thread the loop waits for each.
-      threads_ = omp_get_max_threads();
-      if (threads_ > 1 && drawing_available()) {
-        auto background = std::make_unique<BackgroundFilmRecorder>(
-            [=, name = scene.name] { return make_film_recorder(out_dir, name, o, files); });
+      if (core_loan_.possible() && drawing_available()) {
+        auto background = std::make_unique<BackgroundFilmRecorder>([=, this, name = scene.name] {
+          block_stop_signals_on_this_thread();
+          core_loan_.take_the_lent_core();
+          return make_film_recorder(out_dir, name, o, files);
+        });
         background_ = background.get();
         recorder_ = std::move(background);
       } else {
@@ -70,15 +73,17 @@ class RunOutputs {
     }
   }
 
-  // Before each step: while a frame is drawn, the step runs on one thread fewer, so that the
-  // drawing has a core of its own instead of every thread of the step waiting on a core it shares.
-  void share_cores_with_drawing() {
+  // Before each step: a core lent to the drawing while a frame is drawn, and the error a frame
+  // met on the drawing thread, which stops the run at the step after it.
+  void before_step() {
     if (!background_) return;
-    const int threads = background_->drawing() ? threads_ - 1 : threads_;
-    if (threads != step_threads_) {
-      omp_set_num_threads(threads);
-      step_threads_ = threads;
-    }
+    background_->throw_if_a_frame_failed();
+    core_loan_.before_step(background_->drawing());
+  }
+  // Before a checkpoint, and before the run calls itself completed: every frame handed over is
+  // on disk, or its error is thrown.
+  void settle_frames() {
+    if (background_) background_->wait_for_the_frame_in_hand();
   }
 
   void record(sim::Simulation& simulation, bool with_frame) {
@@ -91,7 +96,7 @@ class RunOutputs {
   }
 
   void finish() {
-    if (background_) omp_set_num_threads(threads_);
+    core_loan_.end();
     if (recorder_) recorder_->finish();
   }
   long frames() const { return recorder_ ? recorder_->frames_recorded() : 0; }
@@ -114,9 +119,8 @@ class RunOutputs {
   std::optional<BedRecorder> bed_;
   FrameAdapter adapter_;
   std::unique_ptr<FilmRecorder> recorder_;
+  DrawingCoreLoan core_loan_;
   BackgroundFilmRecorder* background_ = nullptr;  // recorder_, when it draws beside the loop
-  int threads_ = 1;                               // the run's threads
-  int step_threads_ = 0;                          // as last set for a step (0: not yet)
   int segment_ = 0;
 };
 
@@ -249,6 +253,7 @@ int run_command(const RunRequest& request) {
   const auto checkpoint = [&] {
     sim::CheckpointMeta meta;
     meta.scene_hash = hash;
+    outputs->settle_frames();
     meta.application = outputs->marks(wall(), checkpoint_every_s).to_blob();
     sim::write_checkpoint(checkpoint_path, *simulation, meta);
   };
@@ -257,7 +262,7 @@ int run_command(const RunRequest& request) {
     ProgressReporter progress(total_steps, scene.run.duration_s, cells, request.quiet);
     if (!request.resume) outputs->record(*simulation, true);
     while (simulation->step_count() < total_steps) {
-      outputs->share_cores_with_drawing();
+      outputs->before_step();
       simulation->step();
       const long step = simulation->step_count();
       if (cadence.is_sample_step(step)) outputs->record(*simulation, cadence.is_frame_step(step));
@@ -273,6 +278,7 @@ int run_command(const RunRequest& request) {
       }
     }
     progress.finish(simulation->step_count(), simulation->time_s());
+    outputs->settle_frames();  // the last frame's error makes the run failed, not completed
   } catch (const std::exception& e) {
     // The last good checkpoint (if any) stays as it was: nothing is written
     // from a state that failed.
@@ -285,8 +291,14 @@ int run_command(const RunRequest& request) {
     try {
       outputs->finish();
     } catch (const std::exception& e) {
-      fmt::print(stderr, "error: {}\n", e.what());
-      exit_code = exit_code ? exit_code : 1;
+      // A video that cannot be closed fails a run that was otherwise complete; after another
+      // failure the first error stays the run's.
+      if (status == RunStatus::kCompleted) {
+        mark_failed(e, status, error, exit_code);
+      } else {
+        fmt::print(stderr, "error: {}\n", e.what());
+        exit_code = exit_code ? exit_code : 1;
+      }
     }
     frames = outputs->frames();
     last = outputs->last_flow();

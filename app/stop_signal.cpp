@@ -1,6 +1,8 @@
 // Stop-signal flag (see stop_signal.hpp).
 #include "app/stop_signal.hpp"
 
+#include <pthread.h>
+
 #include <csignal>
 
 namespace pf::app {
@@ -16,6 +18,14 @@ void install_stop_handlers() {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+}
+
+void block_stop_signals_on_this_thread() {
+  sigset_t stop;
+  sigemptyset(&stop);
+  sigaddset(&stop, SIGINT);
+  sigaddset(&stop, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop, nullptr);
 }
 
 int stop_requested() { return g_stop_signal; }

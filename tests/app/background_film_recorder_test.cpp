@@ -1,7 +1,8 @@
 // BackgroundFilmRecorder (app/background_film_recorder.hpp): every frame reaches the recorder it
 // wraps, in order, on the drawing thread, as a copy that the next step's buffers cannot change;
 // a checkpoint's frame count waits for the frame being drawn; errors surface once, in the time
-// loop; and the film is closed whatever happened.
+// loop (at the next frame, at the loop's check of a later step, before a checkpoint or at the
+// film's close); and the film is closed whatever happened.
 #include "app/background_film_recorder.hpp"
 
 #include <gtest/gtest.h>
@@ -60,7 +61,7 @@ class FakeRecorder final : public FilmRecorder {
     ++seen_.finishes;
     if (behaviour_.fail_on_finish) throw std::runtime_error("cannot close the video");
   }
-  long frames_recorded() const override { return behaviour_.frames_before + written_; }
+  long frames_recorded() const noexcept override { return behaviour_.frames_before + written_; }
 
  private:
   Seen& seen_;
@@ -161,6 +162,40 @@ TEST(BackgroundFilmRecorder, AFrameThatFailsIsReportedOnceByTheNextRecordAndTheF
   }
   EXPECT_NO_THROW(recorder.finish()) << "the same error reported twice";
   EXPECT_EQ(recorder.frames_recorded(), 1);
+  EXPECT_EQ(seen.finishes, 1);
+}
+
+TEST(BackgroundFilmRecorder, AFailedFrameIsThrownOnceByTheLoopsChecksBeforeAnyLaterFrame) {
+  Seen seen;
+  BackgroundFilmRecorder recorder(fake(seen, failing_on_frame(0)));
+  std::vector<double> ux(4, 1.0);
+  recorder.record(frame_at(0.0, ux));
+  EXPECT_EQ(recorder.frames_recorded(), 0);  // waits for the drawing, which failed
+  EXPECT_THROW(recorder.throw_if_a_frame_failed(), std::runtime_error);
+  EXPECT_NO_THROW(recorder.throw_if_a_frame_failed());
+  EXPECT_NO_THROW(recorder.wait_for_the_frame_in_hand());
+  EXPECT_NO_THROW(recorder.finish());
+}
+
+TEST(BackgroundFilmRecorder, WaitingForTheFrameInHandThrowsItsErrorOnce) {
+  Seen seen;
+  BackgroundFilmRecorder recorder(fake(seen, failing_on_frame(1)));
+  std::vector<double> ux(4, 1.0);
+  recorder.record(frame_at(0.0, ux));
+  EXPECT_NO_THROW(recorder.wait_for_the_frame_in_hand());
+  recorder.record(frame_at(0.1, ux));
+  EXPECT_THROW(recorder.wait_for_the_frame_in_hand(), std::runtime_error);
+  EXPECT_NO_THROW(recorder.finish());
+  EXPECT_EQ(recorder.frames_recorded(), 1);
+}
+
+TEST(BackgroundFilmRecorder, ALastFrameThatFailsIsThrownByFinishOnce) {
+  Seen seen;
+  BackgroundFilmRecorder recorder(fake(seen, failing_on_frame(0)));
+  std::vector<double> ux(4, 1.0);
+  recorder.record(frame_at(0.0, ux));
+  EXPECT_THROW(recorder.finish(), std::runtime_error);
+  EXPECT_NO_THROW(recorder.finish());
   EXPECT_EQ(seen.finishes, 1);
 }
 

@@ -180,22 +180,30 @@ TEST(CliOutputFailure, UncreatableOutputFolder) {
   EXPECT_NE(r.output.find("cannot create output folder /etc/hostname/run"), std::string::npos) << r.output;
 }
 
+// `pipeflow ARGUMENTS` with every write past `kib` KiB failing with EFBIG, as on a full disk
+// with ENOSPC; stdout and stderr together.
+testing::CommandResult run_under_file_size_limit(int kib, const std::string& arguments) {
+  const std::string command = "bash -c 'ulimit -f " + std::to_string(kib) +
+                              "; trap \"\" XFSZ; exec " + pipeflow_binary() + " " + arguments +
+                              "' 2>&1";
+  testing::CommandResult r;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
+  r.exit_code = WEXITSTATUS(pclose(pipe));
+  return r;
+}
+
 TEST(CliOutputFailure, FullDiskStopsTheRunAndKeepsTheLastGoodCheckpoint) {
-  // A file-size limit makes every write past 448 KiB fail with EFBIG, as a
-  // full disk would with ENOSPC. The checkpoint (~300 KB) fits; particles.csv,
-  // written every step, grows past the limit after ~1300 steps.
+  // The checkpoint (~300 KB) fits under 448 KiB; particles.csv, written every step, grows past
+  // the limit after ~1300 steps.
   const std::string scene = write_temp_file("survive_full.yaml", kScene);
   const std::string out = fresh_dir("survive_full");
-  const std::string command =
-      "bash -c 'ulimit -f 448; trap \"\" XFSZ; exec " + pipeflow_binary() + " run " + scene +
-      " --quiet --out " + out +
-      " --checkpoint-every 0.002 --set output.interval_s=1e-5 --set output.video=false' 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-  const int status = pclose(pipe);
-  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+  const auto r = run_under_file_size_limit(
+      448, "run " + scene + " --quiet --out " + out +
+               " --checkpoint-every 0.002 --set output.interval_s=1e-5 --set output.video=false");
+  const std::string& output = r.output;
+  EXPECT_EQ(r.exit_code, 1) << output;
   EXPECT_NE(output.find("cannot write " + out + "/particles.csv: File too large"), std::string::npos) << output;
   const auto summary = nlohmann::json::parse(read_text(out + "/summary.json"));
   EXPECT_EQ(summary["status"], "failed");
@@ -203,6 +211,48 @@ TEST(CliOutputFailure, FullDiskStopsTheRunAndKeepsTheLastGoodCheckpoint) {
   const auto resumed = run_pipeflow("resume " + out + " --quiet");
   EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_EQ(nlohmann::json::parse(read_text(out + "/summary.json"))["status"], "completed");
+}
+
+// A frame that cannot be written (a 20 KiB file-size limit: the first PNG, 12 KB, fits; the
+// second, 33 KB, does not) fails the run with that one error, on one thread, where the loop draws
+// its frames, and on two, where they are drawn beside it and the error is met at a later step,
+// or, when it was the run's last frame, before the run would call itself completed.
+void expect_a_frame_that_cannot_be_written_fails_the_run(const std::string& threads,
+                                                         const std::string& duration_s) {
+  const std::string out = fresh_dir("frame_too_large_" + threads + "_" + duration_s);
+  const auto r = run_under_file_size_limit(
+      20, std::string("run ") + PIPEFLOW_SOURCE_DIR + "/scenes/validation.yaml --quiet --out " +
+              out + " --set run.duration_s=" + duration_s +
+              " --set output.interval_s=0.001 --set output.video=false"
+              " --set output.png_frames=true --set run.threads=" +
+              threads);
+  const std::string& output = r.output;
+  EXPECT_EQ(r.exit_code, 1) << output;
+  // Ours, one a line (libpng and VTK print their own "error" words first).
+  std::istringstream lines(output);
+  int errors = 0;
+  for (std::string line; std::getline(lines, line);) errors += line.rfind("error: ", 0) == 0;
+  EXPECT_EQ(errors, 1) << output;
+  EXPECT_NE(output.find("frame_000001.png"), std::string::npos) << output;
+  const auto summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  EXPECT_EQ(summary["status"], "failed");
+  EXPECT_NE(summary["error"].get<std::string>().find("frame_000001.png"), std::string::npos);
+  EXPECT_EQ(summary["frames"], 1);
+  // It stops at the failed frame's step (100) or, drawn beside the loop, at the next frame's at
+  // the latest, which waits for the frame before it.
+  EXPECT_GE(summary["steps"].get<long>(), 100);
+  EXPECT_LE(summary["steps"].get<long>(), 200);
+  EXPECT_TRUE(rows_are_complete(out + "/flow.csv", 10));
+}
+
+TEST(CliOutputFailure, AFrameThatCannotBeWrittenFailsTheRun) {
+  expect_a_frame_that_cannot_be_written_fails_the_run("1", "0.003");
+}
+TEST(CliOutputFailure, AFrameDrawnBesideTheLoopThatCannotBeWrittenFailsTheRun) {
+  expect_a_frame_that_cannot_be_written_fails_the_run("2", "0.003");
+}
+TEST(CliOutputFailure, ALastFrameDrawnBesideTheLoopThatCannotBeWrittenFailsTheRun) {
+  expect_a_frame_that_cannot_be_written_fails_the_run("2", "0.001");
 }
 
 }  // namespace

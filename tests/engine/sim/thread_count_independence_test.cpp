@@ -10,7 +10,7 @@
 // on two threads, and the row blocks weigh covered cells more: beads along
 // the bottom wall move the blocks' boundaries. A bed of more than 32 beads is
 // traced on the threads, its DEM beside the fluid's rows without covered cells and the wall
-// model.
+// model. A run may change its thread count between steps.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -117,6 +117,32 @@ TEST(ThreadCountIndependence, ABedTracedOnTheThreadsIsBitIdenticalOnOneTwoAndThr
   const SimulationConfig c = forty_beads_under_wall_model();
   ASSERT_TRUE(imb::ImbCoupling::traces_in_parallel(c.particles.disks.size()));
   expect_identical_on_one_two_and_three_threads(c);
+}
+
+// A run that changes its thread count from step to step, as `pipeflow run` does while a frame is
+// drawn beside it (app/background_film_recorder.hpp): a bed traced on the threads then switches
+// between its two step orders, and a row of beads between the wall model beside its DEM and after
+// it. The same bits as on one thread throughout.
+RunResult run_with_thread_counts_in_turn(const SimulationConfig& c,
+                                         const std::vector<int>& counts) {
+  const ThreadCountForScope scope(counts.front());
+  Simulation sim(c);
+  for (int s = 0; s < 200; ++s) {
+    omp_set_num_threads(counts[(s / 3) % counts.size()]);
+    sim.step();
+  }
+  return {sim.fluid().post_collision_populations(), sim.last_loads()};
+}
+
+TEST(ThreadCountIndependence,
+     ABedWhoseThreadCountChangesEveryFewStepsIsBitIdenticalToTheOneThreadRun) {
+  const SimulationConfig c = forty_beads_under_wall_model();
+  expect_identical(run_with_threads(c, 1), run_with_thread_counts_in_turn(c, {2, 1, 3, 1}));
+}
+TEST(ThreadCountIndependence,
+     ABedRowWhoseThreadCountChangesEveryFewStepsIsBitIdenticalToTheOneThreadRun) {
+  const SimulationConfig c = bed_row_under_wall_model();
+  expect_identical(run_with_threads(c, 1), run_with_thread_counts_in_turn(c, {2, 1}));
 }
 
 struct BlowUp {
