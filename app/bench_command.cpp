@@ -165,6 +165,25 @@ nlohmann::json bench_coupled(const BenchRequest& request, int threads) {
   return result;
 }
 
+// A run on two or more threads draws its frames beside the time loop, which meanwhile steps on
+// one thread fewer (app/background_film_recorder.hpp): a frame then costs the run only the
+// steps that the slower loop does not make while it is drawn, the in-loop overhead times
+// 1 - (MLUPS on one thread fewer) / (MLUPS on all). From the row of one thread fewer measured
+// in the same run, when there is one.
+void add_frames_drawn_beside(nlohmann::json& row, const std::vector<nlohmann::json>& measured) {
+  const int threads = row["threads"].get<int>();
+  if (threads < 2 || !row.contains("render_overhead_at_output_interval")) return;
+  for (const nlohmann::json& fewer : measured) {
+    if (fewer["threads"].get<int>() != threads - 1) continue;
+    const double lost =
+        std::max(0.0, 1.0 - fewer["mlups"].get<double>() / row["mlups"].get<double>());
+    row["render_overhead_drawn_beside"] =
+        row["render_overhead_at_output_interval"].get<double>() * lost;
+    if (row.contains("teaching_added_to_run"))
+      row["teaching_added_drawn_beside"] = row["teaching_added_to_run"].get<double>() * lost;
+  }
+}
+
 // Dense beds of request.bed_beads beads (bed_bench.hpp), one row each.
 nlohmann::json bench_beds(const BenchRequest& request) {
   nlohmann::json rows = nlohmann::json::array();
@@ -386,7 +405,8 @@ int bench_command(const BenchRequest& request) {
   if (!request.coupled_scene.empty()) {
     try {
       for (int t : threads) {
-        const nlohmann::json c = bench_coupled(request, t);
+        nlohmann::json c = bench_coupled(request, t);
+        add_frames_drawn_beside(c, coupled);
         coupled.push_back(c);
         if (request.json) continue;
         fmt::print(
@@ -408,24 +428,31 @@ int bench_command(const BenchRequest& request) {
           fmt::print("  frame: not measured, this build has no renderer\n");
           continue;
         }
-        // A run on two or more threads draws its frames beside the time loop, which meanwhile
-        // steps on one thread fewer (app/background_film_recorder.hpp): less than this.
+        const std::string beside =
+            c.contains("render_overhead_drawn_beside")
+                ? fmt::format(
+                      "; drawn beside it on its own thread, as a run on {} threads does, "
+                      "about {:.0f}%",
+                      t, 100 * c["render_overhead_drawn_beside"].get<double>())
+                : (t > 1 ? std::string("; a run on this many threads draws it beside the loop")
+                         : std::string());
         fmt::print(
             "  frame {}x{}: render {:.1f} ms + PNG {:.1f} ms + encode {:.1f} ms = {:.1f} ms; "
             "at the scene's frame interval, drawn in the time loop, rendering adds {:.0f}% to the "
             "run{}\n",
             c["frame_width"].get<int>(), c["frame_height"].get<int>(), c["render_ms"].get<double>(),
             c["png_ms"].get<double>(), c["encode_ms"].get<double>(), c["frame_ms"].get<double>(),
-            100 * c["render_overhead_at_output_interval"].get<double>(),
-            t > 1 ? " (a run on this many threads draws it beside the loop, which steps on one "
-                    "thread fewer meanwhile)"
-                  : "");
+            100 * c["render_overhead_at_output_interval"].get<double>(), beside);
         if (c.contains("teaching_frame_ms"))
           fmt::print(
               "  teaching preset frame {}x{}: {:.1f} ms; it adds {:.1f}% to the run's wall "
-              "time at the scene's frame interval\n",
+              "time at the scene's frame interval, drawn in the time loop{}\n",
               c["frame_width"].get<int>(), c["teaching_frame_height"].get<int>(),
-              c["teaching_frame_ms"].get<double>(), 100 * c["teaching_added_to_run"].get<double>());
+              c["teaching_frame_ms"].get<double>(), 100 * c["teaching_added_to_run"].get<double>(),
+              c.contains("teaching_added_drawn_beside")
+                  ? fmt::format(", about {:.1f}% drawn beside it",
+                                100 * c["teaching_added_drawn_beside"].get<double>())
+                  : std::string());
       }
     } catch (const SceneError& e) {
       fmt::print(stderr, "error: {}\n", e.what());

@@ -3,6 +3,7 @@
 // checked here; the numbers are a benchmark's (bench/README.md), not a test's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "tests/app/cli_runner.hpp"
@@ -84,6 +85,31 @@ TEST(CliBench, CoupledRowComparesWithTheSceneWithoutParticles) {
   EXPECT_EQ(c["particle_free_phase_us_per_step"]["map_particles"].get<double>(), 0.0);
   EXPECT_EQ(c["particle_free_phase_us_per_step"]["coupling"].get<double>(), 0.0);
   EXPECT_GT(c["particle_free_phase_us_per_step"]["fluid"].get<double>(), 0.0);
+}
+
+// On two threads a run draws its frames beside the loop, which meanwhile steps on one: the
+// frames' overhead is the in-loop one times the throughput that one thread fewer loses.
+TEST(CliBench, FramesDrawnBesideTheLoopCostTheStepsOneThreadFewerLoses) {
+  const std::string scene = write_temp_file("bench_coupled_beside.yaml", kSmallCoupled);
+  const auto r = run_pipeflow(
+      "bench --size 8x4 --threads 1 --threads 2 --seconds 0.001 --pipe 0 "
+      "--dem-disks 0 --json --coupled-steps 8 --coupled " +
+      scene);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = nlohmann::json::parse(r.output.substr(r.output.find('[')));
+  std::vector<nlohmann::json> coupled;
+  for (const auto& row : rows)
+    if (row["kernel"] == "coupled") coupled.push_back(row);
+  ASSERT_EQ(coupled.size(), 2u) << r.output;
+  const nlohmann::json &one = coupled[0], &two = coupled[1];
+  ASSERT_EQ(two["threads"], 2);
+  if (!two.contains("frame_ms")) GTEST_SKIP() << "this build has no renderer";
+  EXPECT_FALSE(one.contains("render_overhead_drawn_beside"));
+  const double lost = std::max(0.0, 1.0 - one["mlups"].get<double>() / two["mlups"].get<double>());
+  EXPECT_DOUBLE_EQ(two["render_overhead_drawn_beside"].get<double>(),
+                   two["render_overhead_at_output_interval"].get<double>() * lost);
+  EXPECT_DOUBLE_EQ(two["teaching_added_drawn_beside"].get<double>(),
+                   two["teaching_added_to_run"].get<double>() * lost);
 }
 
 TEST(CliBench, BedBeadsNeedABedScene) {
