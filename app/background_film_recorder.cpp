@@ -33,7 +33,7 @@ BackgroundFilmRecorder::BackgroundFilmRecorder(Factory make_recorder)
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] { return startup_done_; });
   if (error_) {
-    std::exception_ptr error = take_error();
+    std::exception_ptr error = std::exchange(error_, nullptr);
     lock.unlock();
     thread_.join();
     std::rethrow_exception(error);
@@ -97,16 +97,14 @@ void BackgroundFilmRecorder::draw_frames(const Factory& make_recorder) {
   if (failure && !error_) error_ = std::move(failure);
 }
 
-std::exception_ptr BackgroundFilmRecorder::take_error() {
-  std::exception_ptr error;
-  error.swap(error_);
-  return error;
+void BackgroundFilmRecorder::rethrow_error() {
+  if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
 void BackgroundFilmRecorder::record(const render::FrameData& frame) {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] { return !frame_in_hand_; });
-  if (std::exception_ptr error = take_error()) std::rethrow_exception(error);
+  rethrow_error();
   if (closing_) throw std::logic_error("BackgroundFilmRecorder::record after finish()");
   // Under the lock: the thread is idle until it is handed this frame.
   handed_over_ = std::make_unique<OwnedFrame>(frame);
@@ -117,13 +115,13 @@ void BackgroundFilmRecorder::record(const render::FrameData& frame) {
 
 void BackgroundFilmRecorder::throw_if_a_frame_failed() {
   std::lock_guard lock(mutex_);
-  if (std::exception_ptr error = take_error()) std::rethrow_exception(error);
+  rethrow_error();
 }
 
 void BackgroundFilmRecorder::wait_for_the_frame_in_hand() {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] { return !frame_in_hand_; });
-  if (std::exception_ptr error = take_error()) std::rethrow_exception(error);
+  rethrow_error();
 }
 
 void BackgroundFilmRecorder::finish() {
@@ -134,7 +132,7 @@ void BackgroundFilmRecorder::finish() {
   changed_.notify_all();
   if (thread_.joinable()) thread_.join();
   std::lock_guard lock(mutex_);
-  if (std::exception_ptr error = take_error()) std::rethrow_exception(error);
+  rethrow_error();
 }
 
 long BackgroundFilmRecorder::frames_recorded() const noexcept {

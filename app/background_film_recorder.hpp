@@ -53,8 +53,8 @@ class BackgroundFilmRecorder final : public FilmRecorder {
  private:
   struct OwnedFrame;
   void draw_frames(const Factory& make_recorder);  // the drawing thread's loop
-  // Under the lock: the stored error, cleared (null if none).
-  std::exception_ptr take_error();
+  // Under the lock: throws the stored error, once (it is cleared), if there is one.
+  void rethrow_error();
 
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;

@@ -183,15 +183,10 @@ TEST(CliOutputFailure, UncreatableOutputFolder) {
 // `pipeflow ARGUMENTS` with every write past `kib` KiB failing with EFBIG, as on a full disk
 // with ENOSPC; stdout and stderr together.
 testing::CommandResult run_under_file_size_limit(int kib, const std::string& arguments) {
-  const std::string command = "bash -c 'ulimit -f " + std::to_string(kib) +
-                              "; trap \"\" XFSZ; exec " + pipeflow_binary() + " " + arguments +
-                              "' 2>&1";
-  testing::CommandResult r;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
-  r.exit_code = WEXITSTATUS(pclose(pipe));
-  return r;
+  // bash, whose ulimit -f counts KiB (sh's counts 512-byte blocks), then exec's pipeflow as
+  // "$0" with run_pipeflow's arguments.
+  return run_pipeflow(arguments, "bash -c 'ulimit -f " + std::to_string(kib) +
+                                     "; trap \"\" XFSZ; exec \"$0\" \"$@\"' ");
 }
 
 TEST(CliOutputFailure, FullDiskStopsTheRunAndKeepsTheLastGoodCheckpoint) {

@@ -77,11 +77,23 @@ class ThreadCountForScope {
   int available_ = omp_get_max_threads();
 };
 
-RunResult run_with_threads(const SimulationConfig& c, int threads) {
-  const ThreadCountForScope scope(threads);
+// A run that changes its thread count from step to step, as `pipeflow run` does while a frame is
+// drawn beside it (app/background_film_recorder.hpp): a bed traced on the threads then switches
+// between its two step orders, and a row of beads between the wall model beside its DEM and after
+// it. The same bits as on one thread throughout.
+RunResult run_with_thread_counts_in_turn(const SimulationConfig& c,
+                                         const std::vector<int>& counts) {
+  const ThreadCountForScope scope(counts.front());
   Simulation sim(c);
-  for (int s = 0; s < 200; ++s) sim.step();
+  for (int s = 0; s < 200; ++s) {
+    omp_set_num_threads(counts[(s / 3) % counts.size()]);
+    sim.step();
+  }
   return {sim.fluid().post_collision_populations(), sim.last_loads()};
+}
+
+RunResult run_with_threads(const SimulationConfig& c, int threads) {
+  return run_with_thread_counts_in_turn(c, {threads});
 }
 
 void expect_identical(const RunResult& one, const RunResult& other) {
@@ -117,21 +129,6 @@ TEST(ThreadCountIndependence, ABedTracedOnTheThreadsIsBitIdenticalOnOneTwoAndThr
   const SimulationConfig c = forty_beads_under_wall_model();
   ASSERT_TRUE(imb::ImbCoupling::traces_in_parallel(c.particles.disks.size()));
   expect_identical_on_one_two_and_three_threads(c);
-}
-
-// A run that changes its thread count from step to step, as `pipeflow run` does while a frame is
-// drawn beside it (app/background_film_recorder.hpp): a bed traced on the threads then switches
-// between its two step orders, and a row of beads between the wall model beside its DEM and after
-// it. The same bits as on one thread throughout.
-RunResult run_with_thread_counts_in_turn(const SimulationConfig& c,
-                                         const std::vector<int>& counts) {
-  const ThreadCountForScope scope(counts.front());
-  Simulation sim(c);
-  for (int s = 0; s < 200; ++s) {
-    omp_set_num_threads(counts[(s / 3) % counts.size()]);
-    sim.step();
-  }
-  return {sim.fluid().post_collision_populations(), sim.last_loads()};
 }
 
 TEST(ThreadCountIndependence,
